@@ -1,0 +1,355 @@
+"""Task recipes: YAML files in recipes/ -> typed, validated configuration.
+
+A bad recipe fails at load with `RecipeError`, whose message names the file, the field
+(as a dotted path such as `objects.0.color.3`) and what is wrong.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from democollect.geometry import Pose
+
+RECIPES_DIR = Path(__file__).resolve().parent.parent / "recipes"
+
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Quat = Annotated[list[float], Field(min_length=4, max_length=4)]
+Positive = Annotated[float, Field(gt=0)]
+NonNegative = Annotated[float, Field(ge=0)]
+
+
+class RecipeError(ValueError):
+    """A recipe that cannot be used; the message names file, field and problem."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PoseSpec(_Strict):
+    """A pose in the world frame; orientation as a quaternion (x, y, z, w)."""
+
+    position: Vec3
+    orientation: Quat = [0.0, 0.0, 0.0, 1.0]
+
+    @field_validator("orientation")
+    @classmethod
+    def _unit(cls, q: list[float]) -> list[float]:
+        if float(np.linalg.norm(q)) < 1e-9:
+            raise ValueError("orientation quaternion must not be zero")
+        return q
+
+    def to_pose(self) -> Pose:
+        """The geometry.Pose this spec describes."""
+        return Pose(self.position, self.orientation)
+
+
+class Randomization(_Strict):
+    """Uniform randomisation around the initial pose: +-position (m per axis), +-yaw (deg)."""
+
+    position: Vec3 = [0.0, 0.0, 0.0]
+    yaw_deg: NonNegative = 0.0
+
+    @field_validator("position")
+    @classmethod
+    def _non_negative(cls, v: list[float]) -> list[float]:
+        if any(x < 0 for x in v):
+            raise ValueError("randomisation ranges must be >= 0")
+        return v
+
+
+def _check_color(c: list[float]) -> list[float]:
+    for i, x in enumerate(c):
+        if not 0.0 <= x <= 1.0:
+            raise ValueError(f"colour component {i} is {x}; RGBA components must be within 0..1")
+    return c
+
+
+class ObjectSpec(_Strict):
+    """A tracked object of the task (an AprilTag-marked block)."""
+
+    key: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
+    type: Literal["block"] = "block"
+    name: str | None = None
+    size: Vec3
+    color: Quat
+    mass: Positive = 0.05
+    friction: Positive = 1.0
+    apriltag_id: Annotated[int, Field(ge=0)]
+    pose: PoseSpec
+    randomize: Randomization = Randomization()
+
+    _c = field_validator("color")(classmethod(lambda cls, c: _check_color(c)))
+
+    @field_validator("size")
+    @classmethod
+    def _positive(cls, v: list[float]) -> list[float]:
+        if any(x <= 0 for x in v):
+            raise ValueError("every size must be > 0")
+        return v
+
+    @property
+    def display_name(self) -> str:
+        """Human name, defaulting to the key."""
+        return self.name or self.key
+
+
+class TargetSpec(_Strict):
+    """A target region, shown as a translucent block; not a physical body."""
+
+    key: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
+    type: Literal["block"] = "block"
+    name: str | None = None
+    size: Vec3
+    color: Quat
+    pose: PoseSpec
+    randomize: Randomization = Randomization()
+    relative_to: str | None = Field(default=None, description="another target's key; pose is then an offset from it")
+
+    _c = field_validator("color")(classmethod(lambda cls, c: _check_color(c)))
+
+
+class NearCondition(_Strict):
+    """Object's centre within `tolerance` m of the target's centre."""
+
+    type: Literal["near"] = "near"
+    object: str
+    target: str
+    tolerance: Positive = 0.05
+
+
+class OnTopCondition(_Strict):
+    """Object rests on `base`: above it by about the sum of half-heights, horizontally over it."""
+
+    type: Literal["on_top"] = "on_top"
+    object: str
+    base: str
+    tolerance: Positive = 0.02
+
+
+SuccessCondition = Annotated[NearCondition | OnTopCondition, Field(discriminator="type")]
+
+
+class HalfSpace(_Strict):
+    """Points p with normal . p <= offset are inside."""
+
+    normal: Vec3
+    offset: float
+
+
+class BoxSpec(_Strict):
+    """Axis-aligned box: min and max corners (m)."""
+
+    min: Vec3
+    max: Vec3
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "BoxSpec":
+        if any(lo >= hi for lo, hi in zip(self.min, self.max)):
+            raise ValueError("box min must be below max on every axis")
+        return self
+
+
+class WorkspaceSpec(_Strict):
+    """The workspace walls: a box, extra half-spaces, or both (intersection)."""
+
+    box: BoxSpec | None = None
+    half_spaces: list[HalfSpace] = []
+    ee_vertices: list[Vec3] | None = Field(default=None, description="bounding polytope of the hand, EE frame")
+    finger_vertices: list[Vec3] | None = Field(
+        default=None, description="finger points in EE frame at zero opening; y is spread by half the width"
+    )
+
+    @model_validator(mode="after")
+    def _some_walls(self) -> "WorkspaceSpec":
+        if self.box is None and not self.half_spaces:
+            raise ValueError("workspace needs a box or half_spaces")
+        return self
+
+    def contains(self, point: np.ndarray, margin: float = 0.0) -> bool:
+        """True when the point is inside every wall (by at least margin)."""
+        p = np.asarray(point, dtype=float)
+        if self.box is not None:
+            if np.any(p < np.asarray(self.box.min) + margin) or np.any(p > np.asarray(self.box.max) - margin):
+                return False
+        for h in self.half_spaces:
+            n = np.asarray(h.normal, dtype=float)
+            if float(n @ p) > h.offset - margin * np.linalg.norm(n):
+                return False
+        return True
+
+
+class SafetySpec(_Strict):
+    """Safety limits applied to every goal before it reaches a backend."""
+
+    mode: Literal["reject", "clamp"] = "reject"
+    max_linear_speed: Positive = 1.0
+    max_angular_speed_deg: Positive = 180.0
+    max_gripper_speed: Positive = 0.2
+    jump_threshold: Positive = 0.15
+    reengage_distance: Positive = 0.03
+    link_timeout: Positive = 0.25
+
+
+class RobotSpec(_Strict):
+    """Which backend drives the arm and gripper, and its settings."""
+
+    backend: Literal["sim_panda", "frankapy"]
+    robot_type: str = "panda"
+    base_pose: PoseSpec = PoseSpec(position=[0.0, 0.0, 0.0])
+    home_joints: Annotated[list[float], Field(min_length=7, max_length=7)] = [
+        0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785,
+    ]
+    max_joint_velocity: Positive = 2.0
+    gripper_max_width: Positive = 0.08
+    hand: Literal["parallel", "five_finger"] = "parallel"
+    settings: dict[str, float | int | str | bool] = {}
+
+
+class CameraSpec(_Strict):
+    """A camera: pinhole intrinsics from width, height and vertical field of view."""
+
+    name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_]+$")]
+    kind: Literal["sim", "opencv", "realsense"] = "sim"
+    width: Annotated[int, Field(gt=0, le=4096)] = 320
+    height: Annotated[int, Field(gt=0, le=4096)] = 240
+    fov_deg: Annotated[float, Field(gt=1, lt=179)] = 60.0
+    fps: Positive = 15.0
+    position: Vec3
+    look_at: Vec3
+    up: Vec3 = [0.0, 0.0, 1.0]
+    device: str | int | None = None
+
+
+class RatesSpec(_Strict):
+    """Loop rates (Hz)."""
+
+    headset_hz: Positive = 90.0
+    control_hz: Positive = 90.0
+    record_fps: Positive = 30.0
+    physics_hz: Annotated[float, Field(ge=240)] = 240.0
+    scene_tick_hz: Positive = 30.0
+
+
+class EpisodeSpec(_Strict):
+    """Episode time limit and reset time (s)."""
+
+    time_limit_s: Positive = 60.0
+    reset_time_s: NonNegative = 1.0
+
+
+class Recipe(_Strict):
+    """A whole task recipe."""
+
+    name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_]+$")]
+    task: Annotated[str, Field(min_length=1, description="the task sentence used in datasets")]
+    robot: RobotSpec
+    workspace: WorkspaceSpec
+    safety: SafetySpec = SafetySpec()
+    table_height: float = 0.0
+    objects: list[ObjectSpec]
+    targets: list[TargetSpec] = []
+    success: list[SuccessCondition]
+    cameras: list[CameraSpec] = []
+    rates: RatesSpec = RatesSpec()
+    episode: EpisodeSpec = EpisodeSpec()
+    source: str | None = Field(default=None, description="file the recipe was loaded from (filled in by load)")
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "Recipe":
+        keys = [o.key for o in self.objects] + [t.key for t in self.targets]
+        dupes = {k for k in keys if keys.count(k) > 1}
+        if dupes:
+            raise ValueError(f"duplicate object/target keys: {sorted(dupes)}")
+        tags = [o.apriltag_id for o in self.objects]
+        if len(set(tags)) != len(tags):
+            raise ValueError("apriltag_id must be unique per object")
+        objs = {o.key for o in self.objects}
+        targets = {t.key for t in self.targets}
+        for i, cond in enumerate(self.success):
+            if cond.object not in objs:
+                raise ValueError(f"success.{i}.object: unknown object {cond.object!r}")
+            other = cond.target if isinstance(cond, NearCondition) else cond.base
+            if other not in objs | targets:
+                raise ValueError(f"success.{i}: unknown key {other!r}")
+        for t in self.targets:
+            if t.relative_to is not None and t.relative_to not in targets:
+                raise ValueError(f"targets.{t.key}.relative_to: unknown target {t.relative_to!r}")
+        for i, o in enumerate(self.objects):
+            if not self.workspace.contains(o.pose.position):
+                raise ValueError(
+                    f"objects.{i}.pose.position: object {o.key!r} starts at {o.pose.position}, outside the workspace walls"
+                )
+        return self
+
+    def object(self, key: str) -> ObjectSpec:
+        """The object with this key."""
+        for o in self.objects:
+            if o.key == key:
+                return o
+        raise KeyError(key)
+
+    def target(self, key: str) -> TargetSpec:
+        """The target with this key."""
+        for t in self.targets:
+            if t.key == key:
+                return t
+        raise KeyError(key)
+
+    @property
+    def object_keys(self) -> list[str]:
+        """Object keys in recipe order (the fixed order used in datasets)."""
+        return [o.key for o in self.objects]
+
+    def to_yaml(self) -> str:
+        """The recipe as YAML (what is stored in recordings)."""
+        return yaml.safe_dump(self.model_dump(mode="json", exclude={"source"}), sort_keys=False)
+
+
+def _format_errors(source: str, err: ValidationError) -> str:
+    lines = [f"{source}: invalid recipe"]
+    for e in err.errors():
+        loc = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        msg = e["msg"]
+        if e["type"] == "missing":
+            msg = "field required (missing)"
+        elif e["type"] == "extra_forbidden":
+            msg = "unknown field"
+        lines.append(f"  {loc}: {msg}")
+    return "\n".join(lines)
+
+
+def parse_recipe(data: object, source: str = "<recipe>") -> Recipe:
+    """Validate a mapping (e.g. parsed YAML) as a Recipe; raises RecipeError."""
+    if not isinstance(data, dict):
+        raise RecipeError(f"{source}: a recipe must be a YAML mapping, got {type(data).__name__}")
+    try:
+        recipe = Recipe.model_validate({**data, "source": source})
+    except ValidationError as err:
+        raise RecipeError(_format_errors(source, err)) from None
+    return recipe
+
+
+def recipe_from_yaml(text: str, source: str = "<recipe>") -> Recipe:
+    """Parse and validate a recipe from YAML text."""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        raise RecipeError(f"{source}: not valid YAML: {err}") from None
+    return parse_recipe(data, source)
+
+
+def load_recipe(name_or_path: str | Path) -> Recipe:
+    """Load a recipe by task name (recipes/<name>.yaml) or by path."""
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = RECIPES_DIR / f"{name_or_path}.yaml"
+    if not path.is_file():
+        known = sorted(p.stem for p in RECIPES_DIR.glob("*.yaml"))
+        raise RecipeError(f"{path}: no such recipe (known tasks: {', '.join(known)})")
+    return recipe_from_yaml(path.read_text(), str(path))

@@ -1,0 +1,1 @@
+"""Robot backends (arm, gripper, hand) behind small protocols; see base.py."""

@@ -1,0 +1,1 @@
+"""Cameras, AprilTag detection and the object tracker."""
