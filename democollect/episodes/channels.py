@@ -1,0 +1,176 @@
+"""The recorded topics, their schemas (schemas/mcap/*.json) and the JSON message encoding.
+
+Every message is JSON (orjson) with `jsonschema` schema encoding, the combination
+Foxglove reads natively. The encoder accepts what the station has at hand: numpy arrays
+and scalars, `geometry.Pose` and other dataclasses (serialised field by field, so a
+`Pose` becomes {"position": [...], "orientation": [...]}) and bytes, which become base64
+text as Foxglove's JSON encoding of `bytes` fields expects.
+"""
+
+from __future__ import annotations
+
+import base64
+import re
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import orjson
+
+SCHEMA_DIR = Path(__file__).resolve().parent.parent.parent / "schemas" / "mcap"
+
+MESSAGE_ENCODING = "json"
+SCHEMA_ENCODING = "jsonschema"
+PROFILE = ""  # no ROS profile: plain JSON messages
+
+# Metadata record names. MCAP metadata is string -> string.
+EPISODE_METADATA = "democollect.episode"
+RECOVERY_METADATA = "democollect.recovery"
+# Known when the recording opens (written at open, so they survive a crash) ...
+START_FIELDS = (
+    "recipe",
+    "task",
+    "task_sentence",
+    "operator",
+    "seed",
+    "democollect_version",
+    "backend",
+    "headset",
+    "start_time_ns",
+)
+# ... and only at close (written with the start fields in a final record).
+STOP_FIELDS = ("stop_time_ns", "label")
+
+HEADSET_GOAL = "/headset/goal"
+ROBOT_COMMAND = "/robot/command"
+ROBOT_STATE = "/robot/state"
+OBJECT_STATES = "/objects/state"
+OBJECT_LIFECYCLE = "/objects/lifecycle"
+SAFETY_DECISION = "/safety/decision"
+LINK_EVENT = "/link/event"
+LINK_STATS = "/link/stats"
+EPISODE_EVENT = "/episode/event"
+TF = "/tf"
+SCENE = "/scene"
+
+# Fixed topic -> schema name (the file schemas/mcap/<name>.json).
+TOPIC_SCHEMAS: dict[str, str] = {
+    HEADSET_GOAL: "democollect.HeadsetGoal",
+    ROBOT_COMMAND: "democollect.RobotCommand",
+    ROBOT_STATE: "democollect.RobotState",
+    OBJECT_STATES: "democollect.ObjectStates",
+    OBJECT_LIFECYCLE: "democollect.ObjectLifecycle",
+    SAFETY_DECISION: "democollect.SafetyDecision",
+    LINK_EVENT: "democollect.LinkEvent",
+    LINK_STATS: "democollect.LinkStats",
+    EPISODE_EVENT: "democollect.EpisodeEvent",
+    TF: "foxglove.FrameTransforms",
+    SCENE: "foxglove.SceneUpdate",
+}
+
+_CAMERA_NAME = r"[A-Za-z0-9_.-]+"
+_CAMERA_TOPIC = re.compile(rf"^/camera/({_CAMERA_NAME})/(image|calibration)$")
+_CAMERA_SCHEMAS = {"image": "foxglove.CompressedImage", "calibration": "foxglove.CameraCalibration"}
+
+
+class UnknownTopicError(ValueError):
+    """A topic that is not part of the recording contract."""
+
+
+def camera_image_topic(camera: str) -> str:
+    """Topic of a camera's JPEG frames, `/camera/<name>/image`."""
+    return _camera_topic(camera, "image")
+
+
+def camera_calibration_topic(camera: str) -> str:
+    """Topic of a camera's calibration, `/camera/<name>/calibration`."""
+    return _camera_topic(camera, "calibration")
+
+
+def _camera_topic(camera: str, kind: str) -> str:
+    if not re.fullmatch(_CAMERA_NAME, camera):
+        raise ValueError(f"camera name {camera!r} must match {_CAMERA_NAME}")
+    return f"/camera/{camera}/{kind}"
+
+
+def schema_name(topic: str) -> str:
+    """The schema name of a recorded topic; raises UnknownTopicError for any other topic."""
+    name = TOPIC_SCHEMAS.get(topic)
+    if name is not None:
+        return name
+    m = _CAMERA_TOPIC.match(topic)
+    if m:
+        return _CAMERA_SCHEMAS[m.group(2)]
+    known = ", ".join([*TOPIC_SCHEMAS, "/camera/<name>/image", "/camera/<name>/calibration"])
+    raise UnknownTopicError(f"topic {topic!r} is not a recorded topic (known: {known})")
+
+
+def schema_names() -> list[str]:
+    """Every schema name the recording uses."""
+    return sorted({*TOPIC_SCHEMAS.values(), *_CAMERA_SCHEMAS.values()})
+
+
+@lru_cache(maxsize=None)
+def schema_bytes(name: str) -> bytes:
+    """The JSON Schema text of `name`, as stored in the MCAP Schema record."""
+    path = SCHEMA_DIR / f"{name}.json"
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise FileNotFoundError(f"schema {name!r} not found: expected {path}") from None
+    orjson.loads(data)  # fail here, not in a viewer, if the file is broken
+    return data
+
+
+def load_schema(name: str) -> dict[str, Any]:
+    """The JSON Schema of `name` as a dict (a fresh copy)."""
+    return orjson.loads(schema_bytes(name))
+
+
+def _default(obj: Any) -> Any:
+    # orjson handles dataclasses, C-contiguous numpy arrays and numpy scalars itself.
+    if isinstance(obj, (bytes, bytearray, memoryview)):
+        return base64.b64encode(obj).decode("ascii")
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()  # non-contiguous or exotic dtype
+    if isinstance(obj, (set, frozenset)):
+        return sorted(obj)
+    raise TypeError(f"cannot encode {type(obj).__name__} as JSON")
+
+
+def encode_message(message: Any) -> bytes:
+    """JSON bytes of a message (orjson; numpy, dataclasses and bytes as described above).
+
+    Raises TypeError for a value that has no JSON form. NaN and infinities become null.
+    """
+    return orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
+
+
+def decode_message(data: bytes) -> Any:
+    """The message dict of JSON bytes read from a recording."""
+    return orjson.loads(data)
+
+
+@lru_cache(maxsize=None)
+def _validator(name: str) -> Any:
+    import jsonschema  # only needed to validate (tests, debugging), not to record
+
+    schema = load_schema(name)
+    cls = jsonschema.validators.validator_for(schema, default=jsonschema.Draft202012Validator)
+    cls.check_schema(schema)
+    return cls(schema)
+
+
+def validate_message(topic: str, message: Any) -> None:
+    """Check a message, as it lands in the file (encoded then decoded), against its topic's schema.
+
+    Raises ValueError naming the topic, the field path and the problem. Needs `jsonschema`.
+    """
+    name = schema_name(topic)
+    decoded = decode_message(encode_message(message))
+    errors = sorted(_validator(name).iter_errors(decoded), key=lambda e: list(e.absolute_path))
+    if errors:
+        e = errors[0]
+        where = ".".join(str(p) for p in e.absolute_path) or "(message)"
+        raise ValueError(f"{topic} ({name}): {where}: {e.message}" + (f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""))

@@ -1,0 +1,309 @@
+"""The episode manager: lifecycle, controls and labels around the teleop loop.
+
+    waiting -> recording -> labelled (success | failure) or discarded -> resetting -> next
+
+Controls come from the terminal (`submit`, any thread) and from the headset's buttons
+(press counters in the link). In sim the recipe's success condition labels an episode
+unless the operator labelled it; on hardware the operator's label is asked for after stop.
+With an unattended (simulated) headset each episode starts by itself once the headset is
+live, and a stop press from the headset ends it.
+"""
+
+from __future__ import annotations
+
+import queue
+import time
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Callable
+
+from democollect import __version__, streams
+from democollect.episodes import channels as ch
+from democollect.episodes.recorder import Recorder, RecordingSummary
+from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus, LinkState
+from democollect.teleop import TeleopStation
+
+COMMANDS = ("start_stop", "success", "failure", "discard", "pause", "quit")
+
+
+@dataclass
+class SessionConfig:
+    """What a recording session is asked to do."""
+
+    out_dir: Path
+    episodes: int | None = None  # None: until quit
+    operator: str = "human"
+    seed: int = 0
+    headset: str = "udp"
+    auto_start: bool = False  # start each episode without a press (simulated headset)
+    time_limit_s: float | None = None  # None: the recipe's
+    reset_time_s: float | None = None
+    record: bool = True  # False: run the lifecycle and labels without writing files (teleop)
+
+
+@dataclass
+class EpisodeResult:
+    """One finished episode."""
+
+    index: int
+    path: Path | None
+    label: str  # success | failure | discarded | error
+    duration_s: float
+    reason: str
+    recording: RecordingSummary | None = None
+
+
+@dataclass
+class SessionSummary:
+    """The whole session."""
+
+    episodes: list[EpisodeResult] = field(default_factory=list)
+    error: str | None = None
+    quit: bool = False
+
+    @property
+    def kept(self) -> list[EpisodeResult]:
+        """Episodes kept (labelled success or failure; with a file when recording)."""
+        return [e for e in self.episodes if e.label in ("success", "failure")]
+
+
+class RecordingFailed(RuntimeError):
+    """The recorder could not write (disk full, I/O error)."""
+
+
+class EpisodeManager:
+    """Runs a recording session on a TeleopStation."""
+
+    def __init__(
+        self,
+        station: TeleopStation,
+        config: SessionConfig,
+        on_event: Callable[[str], None] | None = None,
+        should_stop: Callable[[], bool] | None = None,
+    ) -> None:
+        self.station = station
+        self.recipe = station.recipe
+        self.config = config
+        self.on_event = on_event or (lambda _msg: None)
+        self.should_stop = should_stop or (lambda: False)
+        self.time_limit_s = config.time_limit_s or self.recipe.episode.time_limit_s
+        self.reset_time_s = config.reset_time_s if config.reset_time_s is not None else self.recipe.episode.reset_time_s
+        self.commands: queue.SimpleQueue[str] = queue.SimpleQueue()
+        self.summary = SessionSummary()
+        self.state = EpisodeState.IDLE
+        self.index = 0  # 1-based index of the current / last episode
+        self._recorder: Recorder | None = None
+        self._path: Path | None = None
+        self._started = 0.0
+        self._label: str | None = None
+        self._awaiting_label = False
+        self.task_dir = Path(config.out_dir) / self.recipe.name
+
+    # --- controls ------------------------------------------------------------------------
+
+    def submit(self, command: str) -> None:
+        """A control from the terminal (thread-safe): one of COMMANDS."""
+        if command not in COMMANDS:
+            raise ValueError(f"unknown command {command!r}; known: {', '.join(COMMANDS)}")
+        self.commands.put(command)
+
+    # --- status --------------------------------------------------------------------------
+
+    def status(self) -> dict:
+        """A snapshot for the status view."""
+        st = self.station
+        return {
+            "task": self.recipe.name,
+            "state": self.state.name.lower() + (" (label?)" if self._awaiting_label else ""),
+            "episode": self.index,
+            "episodes": self.config.episodes,
+            "elapsed_s": self.elapsed_s,
+            "loop_hz": st.stats.rate_hz(),
+            "link": st.link_state.name.lower(),
+            "peer": str(st.endpoint.peer) if st.endpoint.peer else None,
+            "paused": st.paused,
+            "wall_hits": st.stats.wall_hits,
+            "objects": sum(1 for o in st._objects if o.visible),
+            "goals": st.stats.goals_received,
+            "kept": len(self.summary.kept),
+        }
+
+    @property
+    def elapsed_s(self) -> float:
+        """Time into the current recording (0 when not recording)."""
+        return time.monotonic() - self._started if self.state == EpisodeState.RECORDING else 0.0
+
+    # --- the session ---------------------------------------------------------------------
+
+    def run(self) -> SessionSummary:
+        """Record until the planned episodes are done, quit, or a recording failure."""
+        if self.config.record:
+            self.task_dir.mkdir(parents=True, exist_ok=True)
+        self._reset_scene(first=True)
+        try:
+            while not self._done():
+                self.station.step()
+                self._publish_status()
+                self._handle_controls()
+                if self.state == EpisodeState.RECORDING:
+                    self._check_recording()
+                if self.state == EpisodeState.IDLE and self.config.auto_start and self.station.link_state == LinkState.LIVE:
+                    self._start()
+        except RecordingFailed as err:
+            self.summary.error = str(err)
+        finally:
+            if self.state == EpisodeState.RECORDING:
+                self._finish("error" if self.summary.error else "failure", "session ended during the episode")
+            self.state = EpisodeState.DONE
+            self._publish_status()
+            self.station.step()  # let the headset see DONE
+        return self.summary
+
+    def _done(self) -> bool:
+        if self.summary.quit or self.should_stop():
+            return True
+        n = self.config.episodes
+        return n is not None and len(self.summary.kept) >= n and self.state != EpisodeState.RECORDING
+
+    def _handle_controls(self) -> None:
+        presses = self.station.take_presses()
+        commands = []
+        while not self.commands.empty():
+            commands.append(self.commands.get())
+        for name, n in presses.items():
+            commands.extend([name] * n)
+        for cmd in commands:
+            self._command(cmd)
+
+    def _command(self, cmd: str) -> None:
+        if cmd == "quit":
+            self.summary.quit = True
+            if self.state == EpisodeState.RECORDING:
+                self._finish("discarded", "quit during the episode")
+        elif cmd == "pause":
+            self.station.set_paused(not self.station.paused)
+        elif cmd == "start_stop":
+            if self.state == EpisodeState.IDLE:
+                self._start()
+            elif self.state == EpisodeState.RECORDING:
+                self._stop("stopped by the operator")
+        elif cmd in ("success", "failure"):
+            if self.state == EpisodeState.RECORDING or self._awaiting_label:
+                self._label = cmd
+                if self.state == EpisodeState.RECORDING:
+                    self._stop(f"marked {cmd} by the operator")
+                else:
+                    self._finish(cmd, f"marked {cmd} by the operator")
+        elif cmd == "discard":
+            if self.state == EpisodeState.RECORDING or self._awaiting_label:
+                self._finish("discarded", "discarded by the operator; it will be re-recorded")
+
+    # --- transitions ---------------------------------------------------------------------
+
+    def _start(self) -> None:
+        self.index = len(self.summary.episodes) + 1
+        stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
+        self._label = None
+        self._started = time.monotonic()
+        self.state = EpisodeState.RECORDING
+        if not self.config.record:
+            self._path = None
+            self.on_event(f"episode {self.index}: started")
+            return
+        self._path = self.task_dir / f"episode_{self.index:04d}_{stamp}.mcap"
+        self._recorder = Recorder(self._path, self._start_metadata())
+        st = self.station
+        st.sink = self._recorder
+        t_ns = time.time_ns()
+        self._recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", self.index), t_ns)
+        st.log_recording_start(t_ns)
+        self.on_event(f"episode {self.index}: recording to {self._path}")
+
+    def _stop(self, reason: str) -> None:
+        """Recording ends; the label is the operator's, else the recipe's (sim), else asked for."""
+        label = self._label
+        if label is None and self.station.rig.success is not None:
+            label = "success" if self.station.rig.success() else "failure"
+            reason += f"; labelled {label} by the recipe's success condition"
+        if label is None:
+            self._awaiting_label = True
+            self.station.sink = None
+            self.state = EpisodeState.SAVING
+            self.on_event(f"episode {self.index}: stopped ({reason}); press y (success), n (failure) or d (discard)")
+            return
+        self._finish(label, reason)
+
+    def _finish(self, label: str, reason: str) -> None:
+        rec, path = self._recorder, self._path
+        self._awaiting_label = False
+        duration = time.monotonic() - self._started
+        self.station.sink = None
+        summary = None
+        if rec is not None:
+            t_ns = time.time_ns()
+            if label in ("success", "failure"):
+                rec.log(ch.EPISODE_EVENT, streams.episode_event("label", self.index, label, reason), t_ns)
+            rec.log(ch.EPISODE_EVENT, streams.episode_event("stop", self.index, label if label in ("success", "failure") else None, reason), t_ns)
+            summary = rec.close({"stop_time_ns": str(t_ns), "label": label})
+        self._recorder = None
+        if label == "discarded" and path is not None:
+            path.unlink(missing_ok=True)
+            path = None
+        self.summary.episodes.append(EpisodeResult(self.index, path, label, duration, reason, summary))
+        self.on_event(f"episode {self.index}: {label} after {duration:.1f} s ({reason})")
+        self._reset_scene()
+
+    def _check_recording(self) -> None:
+        rec = self._recorder
+        if rec is not None and rec.failed:
+            self.station.hold()
+            error = rec.error or f"recorder dropped {rec.dropped} messages"
+            self._finish("error", f"recording failed: {error}")
+            raise RecordingFailed(f"recording failed: {error}; the robot holds; the file so far is kept at {self._path}")
+        if self.elapsed_s >= self.time_limit_s:
+            self._stop(f"time limit of {self.time_limit_s:.0f} s")
+
+    def _reset_scene(self, first: bool = False) -> None:
+        """Put the scene back and let the reset time pass (the loop keeps serving the headset)."""
+        st = self.station
+        self.state = EpisodeState.RESETTING
+        st.accepting_goals = False
+        self._publish_status()
+        episode_seed = self.config.seed + len(self.summary.episodes)
+        st.rig.reset(episode_seed)
+        st.reset_robot_reference()
+        end = time.monotonic() + (0.0 if first else self.reset_time_s)
+        while time.monotonic() < end and not self.should_stop():
+            st.step(end)
+        st.accepting_goals = True
+        st.reset_robot_reference()
+        self.state = EpisodeState.IDLE
+        self._publish_status()
+
+    def _publish_status(self) -> None:
+        label = {"success": EpisodeLabel.SUCCESS, "failure": EpisodeLabel.FAILURE, "discarded": EpisodeLabel.DISCARDED}
+        last = self.summary.episodes[-1].label if self.summary.episodes else None
+        self.station.episode = EpisodeStatus(
+            state=self.state,
+            index=self.index if self.state == EpisodeState.RECORDING else len(self.summary.episodes) + (1 if self.state != EpisodeState.DONE else 0),
+            count=self.config.episodes or 0,
+            elapsed_s=self.elapsed_s,
+            label=label.get(last, EpisodeLabel.NONE) if self.state != EpisodeState.RECORDING else EpisodeLabel.NONE,
+            paused=self.station.paused,
+            link=self.station.link_state,
+        )
+
+    def _start_metadata(self) -> dict[str, str]:
+        c = self.config
+        return {
+            "recipe": self.recipe.to_yaml(),
+            "task": self.recipe.name,
+            "task_sentence": self.recipe.task,
+            "operator": c.operator,
+            "seed": str(c.seed + len(self.summary.episodes)),
+            "democollect_version": __version__,
+            "backend": self.recipe.robot.backend,
+            "headset": c.headset,
+            "start_time_ns": str(time.time_ns()),
+        }
