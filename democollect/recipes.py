@@ -202,8 +202,9 @@ class RobotSpec(_Strict):
     backend: Literal["sim_panda", "frankapy"]
     robot_type: str = "panda"
     base_pose: PoseSpec = PoseSpec(position=[0.0, 0.0, 0.0])
+    # Hand at (0.5, 0, 0.35) pointing down: inside the reference workspace box.
     home_joints: Annotated[list[float], Field(min_length=7, max_length=7)] = [
-        0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785,
+        0.0, -0.16, 0.0, -2.19, 0.0, 2.03, 0.785,
     ]
     max_joint_velocity: Positive = 2.0
     gripper_max_width: Positive = 0.08

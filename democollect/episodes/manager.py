@@ -148,7 +148,8 @@ class EpisodeManager:
                 self._handle_controls()
                 if self.state == EpisodeState.RECORDING:
                     self._check_recording()
-                if self.state == EpisodeState.IDLE and self.config.auto_start and self.station.link_state == LinkState.LIVE:
+                if (self.state == EpisodeState.IDLE and self.config.auto_start
+                        and self.station.link_state == LinkState.LIVE and not self._done()):
                     self._start()
         except RecordingFailed as err:
             self.summary.error = str(err)

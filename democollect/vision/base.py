@@ -26,3 +26,27 @@ class ObjectTracker(Protocol):
 
     def update(self, now_s: float) -> list[ObjectState]:
         """States of the objects known at `now_s` (seconds, station clock)."""
+
+
+@dataclass(frozen=True)
+class CameraFrame:
+    """One JPEG frame of a named camera, stamped with the time of the scene it shows."""
+
+    camera: str
+    t_ns: int
+    jpeg: bytes
+
+
+class CameraSource(Protocol):
+    """Cameras that deliver frames asynchronously, so capture never stalls the loop."""
+
+    specs: dict
+
+    def capture(self, t_ns: int, names: list[str]) -> bool:
+        """Ask for a frame of each named camera now; False when skipped (still busy)."""
+
+    def frames(self) -> list[CameraFrame]:
+        """Frames finished since the last call."""
+
+    def close(self) -> None:
+        """Release the cameras."""

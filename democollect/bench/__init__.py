@@ -1,0 +1,1 @@
+"""The benchmarks behind `democollect bench ...`: plain functions that return figures."""

@@ -1,0 +1,134 @@
+"""`democollect bench latency`: the station against a simulated headset over loopback.
+
+The headset runs in its own process (as a real one is its own device); the station runs
+here with a sim rig tracking N objects. Every figure the machine's own stalls can move is
+reported beside the same figure for the headset's sending in the same run: the station
+answers each goal at once, so its update intervals can only be as steady as the goals it
+is sent.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from typing import Any
+
+import numpy as np
+
+from democollect.link.messages import EpisodeState, EpisodeStatus
+from democollect.recipes import Recipe, load_recipe, parse_recipe
+
+
+def recipe_with_objects(n: int, base: str = "pick_place") -> Recipe:
+    """The base recipe with n tagged 4 cm blocks on a grid, no targets, no cameras."""
+    if n < 1:
+        raise ValueError("bench latency needs at least one object")
+    data = load_recipe(base).model_dump(mode="json", exclude={"source"})
+    cols = max(1, int(np.ceil(np.sqrt(n))))
+    objects = []
+    for i in range(n):
+        r, c = divmod(i, cols)
+        x = 0.40 + 0.40 * (r + 0.5) / max(1, int(np.ceil(n / cols)))
+        y = -0.20 + 0.40 * (c + 0.5) / cols
+        objects.append({
+            "key": f"block_{i}", "size": [0.04, 0.04, 0.04], "color": [0.2 + 0.6 * (i % 3) / 2, 0.3, 0.8, 1.0],
+            "apriltag_id": i, "pose": {"position": [x, y, 0.02]},
+        })
+    data.update(name=f"objects_{n}", objects=objects, targets=[], cameras=[], success=[])
+    return parse_recipe(data, source=f"<{n} objects>")
+
+
+def _headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any) -> None:
+    from democollect.operators.sim_headset import SimulatedHeadset
+    from democollect.recipes import recipe_from_yaml
+
+    recipe = recipe_from_yaml(recipe_yaml, "<bench>")
+    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood)
+    report = headset.run(duration_s=duration_s)
+    out.put({
+        "goals_sent": report.goals_sent,
+        "send_times_ns": report.send_times_ns,
+        "rtts_ns": report.rtts_ns,
+        "updates_received": report.updates_received,
+    })
+
+
+def _rate_figures(times_ns: list[int] | np.ndarray) -> tuple[float, float]:
+    """(mean rate, 1% low = 1 / 99th-percentile interval) of event times."""
+    t = np.asarray(times_ns, dtype=np.int64)
+    if t.size < 3:
+        return 0.0, 0.0
+    gaps = np.diff(t) / 1e9
+    return float((t.size - 1) / ((t[-1] - t[0]) / 1e9)), float(1.0 / np.percentile(gaps, 99))
+
+
+def _pct_ms(values_ns, q: float) -> float | None:
+    v = np.asarray(values_ns, dtype=float)
+    return float(np.percentile(v, q) / 1e6) if v.size else None
+
+
+def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 20.0, flood: bool = False) -> dict[str, Any]:
+    """Run the station against a headset process; the figures of issue 3."""
+    from democollect.session import open_station
+
+    recipe = recipe_with_objects(objects)
+    ctx = mp.get_context("spawn")
+    results = ctx.Queue()
+    with open_station(recipe, seed=0, host="127.0.0.1", port=0) as station:
+        station.episode = EpisodeStatus(state=EpisodeState.RECORDING, index=1)  # the headset's operator acts
+        port = station.endpoint.address[1]
+        proc = ctx.Process(target=_headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
+        proc.start()
+        report = None
+        deadline = time.monotonic() + duration_s + 60.0
+        while time.monotonic() < deadline:
+            station.step(time.monotonic() + 0.05)
+            if not proc.is_alive() or not results.empty():
+                try:
+                    report = results.get(timeout=0.5)
+                except Exception:  # noqa: BLE001 - queue.Empty: the child may still be flushing
+                    if not proc.is_alive():
+                        break
+                    continue
+                break
+        proc.join(timeout=5.0)
+        if report is None:
+            raise RuntimeError("the simulated headset process gave no report")
+        # Drain what is still in flight so every datagram sent is accounted for.
+        for _ in range(5):
+            station.step(time.monotonic() + 0.01)
+        st = station.stats
+        send_times = report["send_times_ns"]
+        window = (send_times[0], send_times[-1]) if send_times else (0, 0)
+        updates = [t for t in st.update_times_ns if window[0] <= t <= window[1] + 50_000_000]
+        rate_mean, rate_low = _rate_figures(updates)
+        h_mean, h_low = _rate_figures(send_times)
+        goals_sent = report["goals_sent"]
+        link = station.endpoint.stats
+        out: dict[str, Any] = {
+            "objects": objects,
+            "rate_hz_target": rate_hz,
+            "duration_s": duration_s,
+            "goals_sent": goals_sent,
+            "goals_received": st.goals_received,
+            "goals_applied": st.goals_applied,
+            "goals_applied_ratio": st.goals_applied / goals_sent if goals_sent else 0.0,
+            "rate_hz_mean": rate_mean,
+            "rate_hz_p1_low": rate_low,
+            "headset_rate_hz_mean": h_mean,
+            "headset_rate_hz_p1_low": h_low,
+            "rate_mean_ratio": rate_mean / h_mean if h_mean else 0.0,
+            "rate_p1_low_ratio": rate_low / h_low if h_low else 0.0,
+            "goal_to_command_ms_p50": _pct_ms(st.goal_to_command_ns, 50),
+            "goal_to_command_ms_p99": _pct_ms(st.goal_to_command_ns, 99),
+            "rtt_ms_p50": _pct_ms(report["rtts_ns"], 50),
+            "rtt_ms_p99": _pct_ms(report["rtts_ns"], 99),
+            "lost": max(0, goals_sent - link.accepted),
+            "stale": link.stale,
+            "duplicate": link.duplicate,
+            "malformed": link.malformed,
+        }
+        if flood:
+            span = (window[1] - window[0]) / 1e9 if send_times else 0.0
+            out["flood_updates_per_s"] = len(updates) / span if span else 0.0
+        return out

@@ -1,0 +1,359 @@
+"""The `democollect` command. The only place that prints or parses argv.
+
+Each command imports what it needs when it runs, so `democollect --help` is instant and
+an optional extra (lerobot) is only needed by the command that uses it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import click
+
+from democollect import __version__
+
+
+def _echo_json(data: object) -> None:
+    click.echo(json.dumps(data, indent=2, default=str))
+
+
+def _recipe(task: str):
+    from democollect.recipes import RecipeError, load_recipe
+
+    try:
+        return load_recipe(task)
+    except RecipeError as err:
+        raise click.ClickException(str(err)) from None
+
+
+def _table(title: str, rows: list[tuple[str, object]]) -> None:
+    click.echo(title)
+    width = max(len(k) for k, _ in rows)
+    for k, v in rows:
+        if isinstance(v, float):
+            v = f"{v:.4g}"
+        click.echo(f"  {k:<{width}}  {v}")
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="democollect")
+def main() -> None:
+    """Record robot demonstrations collected by VR teleoperation.
+
+    A headset streams goal poses over UDP; democollect drives the robot (a pybullet Panda
+    in sim, or hardware) inside safety walls, streams the scene back, records every
+    episode to MCAP, exports LeRobot datasets and replays episodes into the sim.
+    """
+
+
+# --- sim -----------------------------------------------------------------------------------
+
+
+@main.command("sim")
+@click.option("--task", default="stack_blocks", show_default=True, help="recipe name or YAML path")
+@click.option("--operator", default="scripted", show_default=True)
+@click.option("--episodes", default=20, show_default=True, type=click.IntRange(min=1))
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--rate", "rate_hz", default=None, type=float, help="operator rate (Hz); default the recipe's headset rate")
+@click.option("--json", "as_json", is_flag=True, help="print one JSON object")
+def sim_cmd(task: str, operator: str, episodes: int, seed: int, rate_hz: float | None, as_json: bool) -> None:
+    """Run a scripted operator straight on the sim (no link, not real time)."""
+    from democollect.sim.run_operator import run_operator_in_sim
+
+    _recipe(task)
+    result = run_operator_in_sim(task, operator, episodes, seed, rate_hz=rate_hz)
+    if as_json:
+        _echo_json(result)
+        return
+    for ep in result.get("results", []):
+        click.echo(f"episode {ep['episode']:3d}  seed {ep['seed']:4d}  {'success' if ep['success'] else 'failure'}  {ep.get('duration_s', 0):.1f} s")
+    click.echo(f"{result['successes']}/{result['episodes']} succeeded (success rate {result['success_rate']:.2f})")
+
+
+# --- teleop / headset / record -------------------------------------------------------------
+
+
+def _station_options(f):
+    f = click.option("--host", default="0.0.0.0", show_default=True, help="address the station listens on")(f)
+    f = click.option("--port", default=8001, show_default=True, type=int, help="UDP port the station listens on")(f)
+    f = click.option("--seed", default=0, show_default=True, type=int)(f)
+    f = click.option("--operator", default=None, help="simulated headset's operator (default scripted)")(f)
+    f = click.option("--headset", type=click.Choice(["udp", "sim"]), default="udp", show_default=True,
+                     help="udp: wait for a real headset; sim: a simulated headset in-process")(f)
+    f = click.option("--task", default="stack_blocks", show_default=True, help="recipe name or YAML path")(f)
+    return f
+
+
+@main.command("teleop")
+@_station_options
+@click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
+@click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
+@click.option("--json", "as_json", is_flag=True)
+def teleop_cmd(task, headset, operator, seed, port, host, duration, episodes, as_json) -> None:
+    """Run the teleop loop without recording."""
+    from democollect.session import run_teleop
+
+    recipe = _recipe(task)
+    if headset == "udp":
+        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}")
+    result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
+                        duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo)
+    if as_json:
+        _echo_json(result)
+    else:
+        _table("teleop", [(k, v) for k, v in result.items() if not isinstance(v, (list, dict))])
+
+
+@main.command("record")
+@_station_options
+@click.option("--episodes", default=None, type=click.IntRange(min=1), help="episodes to keep (default: until quit)")
+@click.option("--out", "out_dir", default="recordings", show_default=True, type=click.Path(path_type=Path))
+@click.option("--time-limit", default=None, type=float, help="episode time limit (s); default the recipe's")
+@click.option("--reset-time", default=None, type=float, help="pause between episodes (s); default the recipe's")
+@click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
+def record_cmd(task, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, as_json) -> None:
+    """Record episodes to MCAP: one file per episode in OUT/<task>/."""
+    from democollect.session import run_record
+    from democollect.status_view import StatusView
+
+    recipe = _recipe(task)
+    if headset == "udp":
+        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}")
+    view = StatusView(enabled=not as_json, interactive=headset == "udp")
+    with view:
+        summary = run_record(
+            recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
+            host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit, reset_time_s=reset_time,
+            on_event=view.event, on_status=view.update, on_manager=view.attach,
+        )
+    result = {
+        "episodes": [
+            {"index": e.index, "label": e.label, "path": str(e.path) if e.path else None, "duration_s": round(e.duration_s, 2), "reason": e.reason}
+            for e in summary.episodes
+        ],
+        "kept": len(summary.kept),
+        "error": summary.error,
+    }
+    if as_json:
+        _echo_json(result)
+    else:
+        for e in result["episodes"]:
+            click.echo(f"episode {e['index']}: {e['label']:<9} {e['duration_s']:6.1f} s  {e['path'] or ''}")
+    if summary.error:
+        raise click.ClickException(summary.error)
+
+
+@main.command("headset")
+@click.option("--station", "station_addr", required=True, help="HOST:PORT of the station")
+@click.option("--task", default="stack_blocks", show_default=True)
+@click.option("--operator", default="scripted", show_default=True)
+@click.option("--rate", "rate_hz", default=None, type=float, help="frame rate (Hz); default the recipe's headset rate")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--duration", default=None, type=float, help="seconds to run (default: until the station says done)")
+@click.option("--json", "as_json", is_flag=True)
+def headset_cmd(station_addr, task, operator, rate_hz, seed, duration, as_json) -> None:
+    """A simulated headset: a scripted operator talking to a station over UDP."""
+    from democollect.operators.sim_headset import SimulatedHeadset
+
+    recipe = _recipe(task)
+    host, _, port = station_addr.rpartition(":")
+    if not host or not port.isdigit():
+        raise click.BadParameter("expected HOST:PORT", param_hint="--station")
+    headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed)
+    report = headset.run(duration_s=duration)
+    if as_json:
+        _echo_json(report.to_dict())
+    else:
+        _table("headset", [(k, v) for k, v in report.to_dict().items() if not isinstance(v, (list, dict))])
+
+
+# --- files ---------------------------------------------------------------------------------
+
+
+@main.command("inspect")
+@click.argument("path", type=click.Path(exists=True, path_type=Path))
+@click.option("--json", "as_json", is_flag=True)
+def inspect_cmd(path: Path, as_json: bool) -> None:
+    """Per episode: task, label, duration and per stream count, rate and largest gap."""
+    from democollect.episodes.inspect import inspect_dir, inspect_file
+
+    info = inspect_dir(path) if path.is_dir() else inspect_file(path)
+    if as_json:
+        _echo_json(info)
+        return
+    if path.is_dir():
+        click.echo(f"{'file':<48} {'task':<14} {'label':<9} {'duration':>9} {'messages':>9} complete")
+        for row in info["episodes"]:
+            click.echo(f"{Path(row['path']).name:<48} {str(row.get('task')):<14} {str(row.get('label')):<9} "
+                       f"{row.get('duration_s', 0):8.1f}s {row.get('messages', 0):9d} {row.get('complete')}")
+        t = info["totals"]
+        labels = ", ".join(f"{n} {k}" for k, n in t.get("labels", {}).items())
+        click.echo(f"{t.get('files', 0)} episodes ({labels}), {t.get('unfinished', 0)} unfinished, "
+                   f"{t.get('duration_s', 0):.1f} s, {t.get('messages', 0)} messages")
+        return
+    click.echo(f"{path}\n  task {info['task']}  label {info['label']}  duration {info['duration_s']:.2f} s  complete {info['complete']}")
+    if not info["complete"]:
+        click.echo(f"  UNFINISHED: {info.get('message', 'run democollect recover on it')}")
+    click.echo(f"  {'topic':<28} {'count':>7} {'rate Hz':>9} {'max gap s':>10}")
+    for topic, c in sorted(info["channels"].items()):
+        click.echo(f"  {topic:<28} {c['count']:7d} {c['rate_hz']:9.2f} {c['max_gap_s']:10.3f}")
+
+
+@main.command("recover")
+@click.argument("path", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--out", "out", default=None, type=click.Path(path_type=Path), help="output file (default FILE.recovered.mcap)")
+@click.option("--overwrite", is_flag=True)
+@click.option("--json", "as_json", is_flag=True)
+def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) -> None:
+    """Write a complete MCAP from an unfinished one (after a crash or kill -9)."""
+    from democollect.episodes.recover import recover
+
+    try:
+        summary = recover(path, out, overwrite=overwrite)
+    except (ValueError, FileExistsError, OSError) as err:
+        raise click.ClickException(str(err)) from None
+    data = summary.to_dict() if hasattr(summary, "to_dict") else vars(summary)
+    if as_json:
+        _echo_json(data)
+    else:
+        _table(f"recovered {path}", [(k, v) for k, v in data.items()])
+
+
+@main.command("export")
+@click.option("--format", "fmt", type=click.Choice(["lerobot"]), default="lerobot", show_default=True)
+@click.option("--in", "inputs", required=True, multiple=True, type=click.Path(exists=True, path_type=Path),
+              help="a recordings directory or MCAP files (repeatable)")
+@click.option("--out", "out", required=True, type=click.Path(path_type=Path), help="dataset directory")
+@click.option("--repo-id", default=None, help="dataset repo id (default local/<task>)")
+@click.option("--fps", default=None, type=float, help="frame rate (default the recipe's record_fps)")
+@click.option("--only", type=click.Choice(["success", "all"]), default="success", show_default=True)
+@click.option("--keep-gappy", is_flag=True, help="keep episodes whose streams have gaps beyond the tolerance")
+@click.option("--overwrite", is_flag=True)
+@click.option("--json", "as_json", is_flag=True)
+def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_json) -> None:
+    """Export recorded episodes as a LeRobot dataset."""
+    os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    from democollect.export.lerobot_export import ExportError, export_lerobot
+
+    bar = None
+    if not as_json:
+        from rich.progress import Progress
+
+        bar = Progress(transient=True)
+    try:
+        if bar is not None:
+            with bar:
+                task_id = bar.add_task("exporting", total=None)
+                summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
+                                         keep_gappy=keep_gappy,
+                                         progress=lambda done, total, *_: bar.update(task_id, completed=done, total=total))
+        else:
+            summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite, keep_gappy=keep_gappy)
+    except ExportError as err:
+        raise click.ClickException(str(err)) from None
+    data = summary.to_dict() if hasattr(summary, "to_dict") else dict(summary)
+    if as_json:
+        _echo_json(data)
+    else:
+        _table(f"exported to {out}", [(k, v) for k, v in data.items()])
+
+
+@main.command("replay")
+@click.argument("path", required=False, type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--dataset", default=None, type=click.Path(exists=True, file_okay=False, path_type=Path))
+@click.option("--episode", default=0, show_default=True, type=int, help="episode index in --dataset")
+@click.option("--speed", default=1.0, show_default=True, type=float, help="playback speed (0: as fast as possible)")
+@click.option("--video", default=None, type=click.Path(path_type=Path), help="render the replay to this MP4")
+@click.option("--json", "as_json", is_flag=True)
+def replay_cmd(path, dataset, episode, speed, video, as_json) -> None:
+    """Replay a recorded episode (MCAP) or a dataset episode into the sim."""
+    from democollect.replay import ReplayError, replay_dataset, replay_mcap
+
+    if (path is None) == (dataset is None):
+        raise click.UsageError("give an MCAP FILE or --dataset DIR")
+    try:
+        result = replay_mcap(path, speed=speed, video=video) if path else replay_dataset(dataset, episode, speed=speed, video=video)
+    except ReplayError as err:
+        raise click.ClickException(str(err)) from None
+    if as_json:
+        _echo_json(result)
+    else:
+        _table("replay", [(k, v) for k, v in result.items()])
+
+
+@main.command("plot")
+@click.argument("path", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--out", default=None, type=click.Path(path_type=Path), help="PNG file (default FILE.png)")
+def plot_cmd(path: Path, out: Path | None) -> None:
+    """One figure of an episode: hand vs goal, gripper, object heights, wall hits, link gaps."""
+    from democollect.plot import plot_episode
+
+    out = out or path.with_suffix(".png")
+    plot_episode(path, out)
+    click.echo(str(out))
+
+
+# --- bench ---------------------------------------------------------------------------------
+
+
+@main.group("bench")
+def bench() -> None:
+    """Benchmarks: each prints a table, or with --json machine-readable figures."""
+
+
+def _bench_out(title: str, result: dict, as_json: bool) -> None:
+    if as_json:
+        _echo_json(result)
+    else:
+        _table(title, [(k, v) for k, v in result.items() if not isinstance(v, (list, dict))])
+
+
+@bench.command("sim")
+@click.option("--task", default="stack_blocks", show_default=True)
+@click.option("--seconds", default=5.0, show_default=True, type=float, help="wall time to measure")
+@click.option("--json", "as_json", is_flag=True)
+def bench_sim_cmd(task: str, seconds: float, as_json: bool) -> None:
+    """Physics steps per second and real-time factor, headless."""
+    from democollect.bench.sim_bench import bench_sim
+
+    _bench_out("bench sim", bench_sim(task=task, seconds=seconds), as_json)
+
+
+@bench.command("latency")
+@click.option("--objects", default=4, show_default=True, type=click.IntRange(min=1))
+@click.option("--rate", "rate_hz", default=90.0, show_default=True, type=float)
+@click.option("--duration", default=20.0, show_default=True, type=float)
+@click.option("--flood", is_flag=True, help="send as fast as the station answers")
+@click.option("--json", "as_json", is_flag=True)
+def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool, as_json: bool) -> None:
+    """Simulated headset over loopback: rates, latencies, losses (beside the headset's own)."""
+    from democollect.bench.latency_bench import bench_latency
+
+    _bench_out("bench latency", bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood), as_json)
+
+
+@bench.command("record")
+@click.option("--seconds", default=5.0, show_default=True, type=float)
+@click.option("--json", "as_json", is_flag=True)
+def bench_record_cmd(seconds: float, as_json: bool) -> None:
+    """Recorder throughput, and the loop's rate with recording on versus off."""
+    from democollect.bench.record_bench import bench_record
+
+    _bench_out("bench record", bench_record(seconds=seconds), as_json)
+
+
+@bench.command("export")
+@click.option("--json", "as_json", is_flag=True)
+def bench_export_cmd(as_json: bool) -> None:
+    """Exported frames per second as multiples of real time, state only and with video."""
+    os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    from democollect.bench.export_bench import bench_export
+
+    _bench_out("bench export", bench_export(), as_json)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

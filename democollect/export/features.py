@@ -1,0 +1,93 @@
+"""The LeRobot feature specs of an export, with a name for every vector element.
+
+The layout (docs/export.md has the table):
+
+- `observation.state` (15): end-effector position x, y, z, orientation qx, qy, qz, qw,
+  gripper width, joint positions 1..7 — all measured (`/robot/state`);
+- `action` (8): goal end-effector position, orientation, goal gripper width — the
+  command in force (`/robot/command`, after safety);
+- `observation.environment_state` (8 per object): for each of the recipe's objects, in
+  recipe order, its pose x, y, z, qx, qy, qz, qw and a visible flag (1.0 / 0.0);
+- `observation.images.<camera>`: video (height, width, 3) for each recorded camera.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from democollect.recipes import Recipe
+
+STATE = "observation.state"
+ACTION = "action"
+ENVIRONMENT = "observation.environment_state"
+IMAGE_PREFIX = "observation.images."
+
+POSE_NAMES = ("x", "y", "z", "qx", "qy", "qz", "qw")
+N_JOINTS = 7
+STATE_NAMES: tuple[str, ...] = (
+    *(f"ee.{n}" for n in POSE_NAMES),
+    "gripper.width",
+    *(f"joint_{i}.pos" for i in range(1, N_JOINTS + 1)),
+)
+ACTION_NAMES: tuple[str, ...] = (*(f"ee.{n}" for n in POSE_NAMES), "gripper.width")
+PER_OBJECT = len(POSE_NAMES) + 1  # pose + visible flag
+
+
+def object_names(key: str) -> list[str]:
+    """The 8 environment-state names of one object: its pose and visible flag."""
+    return [*(f"{key}.{n}" for n in POSE_NAMES), f"{key}.visible"]
+
+
+def image_key(camera: str) -> str:
+    """The feature name of a camera's video."""
+    return f"{IMAGE_PREFIX}{camera}"
+
+
+@dataclass(frozen=True)
+class CameraShape:
+    """A recorded camera and the size of its frames (pixels)."""
+
+    name: str
+    height: int
+    width: int
+
+
+@dataclass(frozen=True)
+class ExportLayout:
+    """What one dataset holds: the objects (in order) and cameras every episode must match."""
+
+    object_keys: tuple[str, ...]
+    cameras: tuple[CameraShape, ...]
+    robot_type: str
+
+    @classmethod
+    def from_recipe(cls, recipe: Recipe, cameras: list[CameraShape] | tuple[CameraShape, ...] = ()) -> "ExportLayout":
+        """The layout of a recipe's episodes, with the cameras found in the recordings."""
+        return cls(tuple(recipe.object_keys), tuple(cameras), recipe.robot.robot_type)
+
+    @property
+    def environment_names(self) -> list[str]:
+        """Names of observation.environment_state, object by object."""
+        return [n for key in self.object_keys for n in object_names(key)]
+
+    def features(self) -> dict[str, dict]:
+        """The `features` dict for LeRobotDataset.create."""
+        out: dict[str, dict] = {
+            STATE: {"dtype": "float32", "shape": (len(STATE_NAMES),), "names": list(STATE_NAMES)},
+            ACTION: {"dtype": "float32", "shape": (len(ACTION_NAMES),), "names": list(ACTION_NAMES)},
+        }
+        if self.object_keys:
+            env = self.environment_names
+            out[ENVIRONMENT] = {"dtype": "float32", "shape": (len(env),), "names": env}
+        for cam in self.cameras:
+            out[image_key(cam.name)] = {
+                "dtype": "video",
+                "shape": (cam.height, cam.width, 3),
+                "names": ["height", "width", "channels"],
+            }
+        return out
+
+    def describe(self) -> str:
+        """Short text for error messages: objects and cameras."""
+        cams = ", ".join(f"{c.name} {c.width}x{c.height}" for c in self.cameras) or "none"
+        return f"robot {self.robot_type}, objects [{', '.join(self.object_keys)}], cameras [{cams}]"

@@ -1,0 +1,237 @@
+"""UDP endpoints of the link: the station's, and its mirror for a headset client.
+
+Non-blocking sockets, nothing threaded: the owner calls `poll()` once a tick (it drains
+every pending datagram and returns the messages they complete, oldest first) and
+`send(msg)` when it has something to say. The station needs no address typed in: it
+replies to wherever the latest valid headset message came from. A headset client is
+given the station's address, or broadcasts until the station first answers and then
+talks to the address the answer came from.
+
+Default ports as the reference app: the station listens on 8001, the headset on 8000.
+"""
+
+from __future__ import annotations
+
+import secrets
+import socket
+import time
+from collections.abc import Callable
+from typing import ClassVar, Generic, TypeVar
+
+from democollect.link.codec import TYPE_HEADSET_FRAME, TYPE_STATION_UPDATE, encode_datagrams
+from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
+from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.receiver import Receiver
+from democollect.link.stats import LinkStats
+
+STATION_PORT = 8001
+HEADSET_PORT = 8000
+BROADCAST = "255.255.255.255"
+_RECV_SIZE = 65535
+
+In = TypeVar("In", HeadsetFrame, StationUpdate)
+Out = TypeVar("Out", HeadsetFrame, StationUpdate)
+Address = tuple[str, int]
+
+
+def new_session_id() -> int:
+    """A random non-zero 32-bit session id."""
+    return secrets.randbits(32) or 1
+
+
+class LinkEndpoint(Generic[In, Out]):
+    """One side of the link: a bound non-blocking UDP socket plus the receive path.
+
+    Keyword options: `peer` - where to send before anything is received (None: nowhere);
+    `learn_peer` - send to the source of the latest valid message; `session_id` - this
+    side's session (random by default); `max_payload` - fragment size; `clock` - seconds
+    for liveness and expiry (time.monotonic); `time_ns` - the sender timestamp
+    (time.time_ns); `session_takeover_s`, `reassembly_timeout_s`, `max_partial_messages`,
+    `max_fragments` - see `Receiver`; `rcvbuf` - socket receive buffer to ask for.
+    """
+
+    receives: ClassVar[type]
+    sends: ClassVar[type]
+    _receive_type: ClassVar[int]
+
+    def __init__(
+        self,
+        host: str,
+        port: int,
+        *,
+        peer: Address | None = None,
+        learn_peer: bool = True,
+        session_id: int | None = None,
+        max_payload: int = MAX_FRAGMENT_PAYLOAD,
+        clock: Callable[[], float] = time.monotonic,
+        time_ns: Callable[[], int] = time.time_ns,
+        session_takeover_s: float = 0.5,
+        reassembly_timeout_s: float = 0.5,
+        max_partial_messages: int = 8,
+        max_fragments: int = 1024,
+        rcvbuf: int = 1 << 20,
+    ) -> None:
+        if not 0 < max_payload <= MAX_FRAGMENT_PAYLOAD:
+            raise ValueError(f"max_payload must be within 1..{MAX_FRAGMENT_PAYLOAD}")
+        self.session_id = new_session_id() if session_id is None else int(session_id)
+        if not 0 < self.session_id < 2**32:
+            raise ValueError("session_id must be within 1..2**32-1")
+        self.stats = LinkStats(peer=peer)
+        self.learn_peer = learn_peer
+        self.max_payload = max_payload
+        self._clock = clock
+        self._time_ns = time_ns
+        self._seq = 0
+        self._receiver = Receiver(
+            self._receive_type,
+            self.stats,
+            session_takeover_s=session_takeover_s,
+            reassembly_timeout_s=reassembly_timeout_s,
+            max_partial_messages=max_partial_messages,
+            max_fragments=max_fragments,
+        )
+        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            self._sock.setblocking(False)
+            try:
+                self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
+            except OSError:
+                pass  # a smaller buffer only means more drops under a flood
+            if peer is not None and peer[0] == BROADCAST:
+                self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_BROADCAST, 1)
+            self._sock.bind((host, port))
+        except OSError as e:
+            self._sock.close()
+            raise OSError(e.errno, f"cannot bind the link to {host}:{port}: {e.strerror}") from None
+
+    # ------------------------------------------------------------ properties
+
+    @property
+    def address(self) -> Address:
+        """The bound (host, port); the port is the real one when 0 was asked for."""
+        host, port = self._sock.getsockname()[:2]
+        return host, port
+
+    @property
+    def peer(self) -> Address | None:
+        """Where `send` goes (None: nobody heard yet)."""
+        return self.stats.peer
+
+    @property
+    def last_receive_time(self) -> float | None:
+        """`clock()` time of the latest delivered message (None: none yet)."""
+        return self.stats.last_receive_time
+
+    @property
+    def peer_session(self) -> int | None:
+        """The peer's current session id."""
+        return self._receiver.session_id
+
+    def fileno(self) -> int:
+        """The socket's descriptor, for select()/selectors."""
+        return self._sock.fileno()
+
+    # ------------------------------------------------------------ receive
+
+    def poll(self, max_datagrams: int = 10000) -> list[In]:
+        """Drain pending datagrams (at most `max_datagrams`); the messages they complete, in order.
+
+        Never blocks and never raises for bad input: stale, duplicate and malformed
+        datagrams are counted in `stats` and dropped.
+        """
+        out: list[In] = []
+        sock, feed = self._sock, self._receiver.feed
+        now = self._clock()
+        for _ in range(max_datagrams):
+            try:
+                data, addr = sock.recvfrom(_RECV_SIZE)
+            except BlockingIOError:
+                break
+            except (ConnectionResetError, ConnectionRefusedError):
+                continue  # an ICMP error for an earlier send (some platforms report it here)
+            except OSError:
+                break
+            msg = feed(data, now)
+            if msg is not None:
+                if self.learn_peer:
+                    self.stats.peer = (addr[0], addr[1])
+                out.append(msg)  # type: ignore[arg-type]
+        self._receiver.expire(now)
+        return out
+
+    # ------------------------------------------------------------ send
+
+    def send(self, msg: Out) -> int:
+        """Stamp `msg` (session_id, next seq, sent_ns) and send it; bytes sent (0: no peer yet or refused).
+
+        A message larger than one fragment goes as several datagrams. OS errors are
+        counted in `stats.send_errors`, never raised.
+        """
+        if not isinstance(msg, self.sends):
+            raise TypeError(f"{type(self).__name__} sends {self.sends.__name__}, not {type(msg).__name__}")
+        peer = self.stats.peer
+        if peer is None:
+            return 0
+        self._seq += 1
+        msg.session_id, msg.seq, msg.sent_ns = self.session_id, self._seq, self._time_ns()
+        datagrams = encode_datagrams(msg, self.max_payload)
+        total = 0
+        st = self.stats
+        for d in datagrams:
+            try:
+                self._sock.sendto(d, peer)
+            except OSError:
+                st.send_errors += 1
+                break  # the rest of this message is useless without this fragment
+            total += len(d)
+            st.sent += 1
+        else:
+            st.messages_sent += 1
+        st.bytes_out += total
+        return total
+
+    # ------------------------------------------------------------ lifetime
+
+    def close(self) -> None:
+        """Close the socket."""
+        self._sock.close()
+
+    def __enter__(self) -> "LinkEndpoint[In, Out]":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
+    """The station's side: receives HeadsetFrames, sends StationUpdates to the learned headset."""
+
+    receives = HeadsetFrame
+    sends = StationUpdate
+    _receive_type = TYPE_HEADSET_FRAME
+
+    def __init__(self, host: str = "0.0.0.0", port: int = STATION_PORT, **options) -> None:  # type: ignore[no-untyped-def]
+        options.setdefault("peer", None)
+        super().__init__(host, port, **options)
+
+    @property
+    def last_goal_time(self) -> float | None:
+        """`clock()` time the latest valid HeadsetFrame arrived (what the deadman watches)."""
+        return self.stats.last_receive_time
+
+
+class HeadsetEndpoint(LinkEndpoint[StationUpdate, HeadsetFrame]):
+    """A headset client's side: sends HeadsetFrames, receives StationUpdates.
+
+    `station` is the station's (host, port); None broadcasts to port 8001 until the
+    station first answers, then talks to the address the answer came from.
+    """
+
+    receives = StationUpdate
+    sends = HeadsetFrame
+    _receive_type = TYPE_STATION_UPDATE
+
+    def __init__(  # type: ignore[no-untyped-def]
+        self, station: Address | None = None, host: str = "0.0.0.0", port: int = HEADSET_PORT, **options
+    ) -> None:
+        super().__init__(host, port, peer=station if station is not None else (BROADCAST, STATION_PORT), **options)

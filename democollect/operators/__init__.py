@@ -1,0 +1,28 @@
+"""Operators: who drives the goal pose — a scripted stand-in for a person, or a person.
+
+`make_operator(name, recipe, seed)` builds one by name; "scripted" is the simulated human.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from democollect.operators.base import Operator, OperatorAction, OperatorObservation
+from democollect.operators.scripted import ScriptedOperator
+from democollect.recipes import Recipe
+
+OPERATORS: dict[str, Callable[[Recipe, int], Operator]] = {
+    "scripted": ScriptedOperator,
+}
+
+
+def make_operator(name: str, recipe: Recipe, seed: int = 0) -> Operator:
+    """The operator registered under `name`, for this recipe and seed."""
+    try:
+        factory = OPERATORS[name]
+    except KeyError:
+        raise ValueError(f"unknown operator {name!r} (known: {', '.join(sorted(OPERATORS))})") from None
+    return factory(recipe, seed)
+
+
+__all__ = ["OPERATORS", "Operator", "OperatorAction", "OperatorObservation", "ScriptedOperator", "make_operator"]

@@ -1,0 +1,456 @@
+"""A scripted operator: a simulated person doing a recipe's task through the goal pose.
+
+It works only from what a person at the headset sees (its hand pose, the gripper width
+and the object/target poses it is shown), never from simulator state, so the same
+script can later drive the rig through the headset link. What it does follows from the
+recipe's success conditions: each object that must end `on_top` of something or `near`
+a target is picked (approach, descend, close, lift, check), carried, lowered, released,
+and the hand retreats. Each seed is a different person-day: peak speed, tremor and
+reaction time vary; the tremor is smooth and calmer when the hand is near an object.
+
+It tolerates a safety layer that refuses or limits goals (moves restart from where the
+hand really is), objects that vanish for a moment (the last seen pose is used), and a
+grasp that fails (the block is not in the hand after lifting: it tries again).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from democollect.geometry import Pose
+from democollect.operators.base import OperatorAction, OperatorObservation
+from democollect.operators.motion import Segment, SmoothNoise, grasp_yaw, move_duration, top_down, wrap_quarter, yaw_of
+from democollect.recipes import NearCondition, OnTopCondition, Recipe
+from democollect.success import half_height
+
+DEFAULT_FINGER_REACH = 0.02  # m the fingertips may reach below the EE point (when the recipe has no finger_vertices)
+WALL_MARGIN = 0.01  # m kept inside every workspace wall
+HOVER = 0.06  # m between a block's top and the EE before descending
+RETREAT = 0.08  # m the hand rises after releasing
+CARRY_CLEARANCE = 0.05  # m between the carried block's bottom and anything it passes over
+RELEASE_GAP = 0.004  # m between the placed block's bottom and its support at release
+REENGAGE = 0.03  # m: a move starts from the real hand when the last goal is further than this from it
+LAG_RESTART = 0.06  # m: a move restarts from the real hand when it lags this far behind ...
+LAG_TIME = 0.4  # s ... for this long (goals refused by the safety layer)
+SETTLE_TIMEOUT = 2.0  # s waited after a move for the hand to arrive before going on anyway
+MAX_RETRIES = 3  # grasp attempts per object before giving up on it
+CAREFUL_NOISE = 0.35  # tremor scale when the hand is near an object
+NOISE_TAU = 0.3  # s, how fast the tremor scale follows the phase
+
+
+@dataclass(frozen=True)
+class PlaceTask:
+    """Put `obj` on top of `onto` (an object) or at `target` (a target or object)."""
+
+    obj: str
+    onto: str | None = None
+    target: str | None = None
+
+
+def plan_tasks(recipe: Recipe) -> list[PlaceTask]:
+    """One task per object named by a success condition, bases before what goes on them."""
+    onto: dict[str, str] = {}
+    near: dict[str, str] = {}
+    order: list[str] = []
+    for c in recipe.success:
+        if c.object not in order:
+            order.append(c.object)
+        if isinstance(c, OnTopCondition):
+            onto.setdefault(c.object, c.base)
+        elif isinstance(c, NearCondition):
+            near.setdefault(c.object, c.target)
+    tasks: list[PlaceTask] = []
+    done: set[str] = set()
+
+    def add(key: str, chain: tuple[str, ...]) -> None:
+        if key in done or key in chain:
+            return  # a cycle of on_top conditions cannot be planned; do each object once
+        base = onto.get(key)
+        if base is not None and base in order:
+            add(base, chain + (key,))
+        tasks.append(PlaceTask(key, base, near.get(key)))
+        done.add(key)
+
+    for key in order:
+        add(key, ())
+    return tasks
+
+
+@dataclass(frozen=True)
+class Style:
+    """How this person moves today."""
+
+    peak_speed: float  # m/s of a free move
+    careful_factor: float  # speed factor of moves close to an object
+    peak_ang_speed: float  # rad/s
+    noise_sigma: float  # m RMS tremor per axis
+    reaction_s: float  # pause between finishing one step and starting the next
+    min_move_s: float
+
+    @classmethod
+    def draw(cls, rng: np.random.Generator) -> "Style":
+        """A random person within human ranges."""
+        return cls(
+            peak_speed=float(rng.uniform(0.2, 0.4)),
+            careful_factor=float(rng.uniform(0.5, 0.7)),
+            peak_ang_speed=float(rng.uniform(1.2, 2.0)),
+            noise_sigma=float(rng.uniform(0.001, 0.003)),
+            reaction_s=float(rng.uniform(0.05, 0.2)),
+            min_move_s=float(rng.uniform(0.35, 0.5)),
+        )
+
+
+class ScriptedOperator:
+    """A simulated human doing the recipe's task by sending goal poses and gripper widths."""
+
+    def __init__(self, recipe: Recipe, seed: int) -> None:
+        self.recipe = recipe
+        self.tasks = plan_tasks(recipe)
+        ws = recipe.workspace
+        self._ee_vertices = np.asarray(ws.ee_vertices, dtype=float) if ws.ee_vertices else np.zeros((0, 3))
+        if ws.finger_vertices:
+            self._finger_vertices = np.asarray(ws.finger_vertices, dtype=float)
+        else:
+            self._finger_vertices = np.array([[0.0, 0.0, DEFAULT_FINGER_REACH]])
+        self.finger_reach = float(max(self._finger_vertices[:, 2].max(), 0.0))
+        self.open_width = float(recipe.robot.gripper_max_width)
+        self.seed = seed
+        self.reset(seed)
+
+    # --- episode ---------------------------------------------------------------------
+    def reset(self, seed: int | None = None) -> None:
+        """Start a new episode; without a seed the next one (seed + 1) is used."""
+        self.seed = self.seed + 1 if seed is None else int(seed)
+        rng = np.random.default_rng(self.seed)
+        self.style = Style.draw(rng)
+        self._noise = SmoothNoise(rng, self.style.noise_sigma)
+        self._rng = rng
+        self.phase = "start"
+        self.task_index = 0
+        self.retries = 0  # failed grasps this episode
+        self._task_retries = 0
+        self._seen: dict[str, Pose] = {}
+        self._nominal: Pose | None = None  # goal before tremor and wall clamping
+        self._width = self.open_width
+        self._segment: Segment | None = None
+        self._segment_end_phase = ""  # which phase started the current move
+        self._careful = False
+        self._phase_t = 0.0
+        self._arrived_t: float | None = None
+        self._lag_since: float | None = None
+        self._noise_scale = 1.0
+        self._last_t: float | None = None
+        self._width_ref = (0.0, 0.0)
+        self._offset = np.zeros(3)  # held block centre minus EE point, world frame
+        self._lift_start_z = 0.0
+
+    @property
+    def done(self) -> bool:
+        """True once every task has been attempted and the hand has retreated."""
+        return self.phase == "done"
+
+    def act(self, obs: OperatorObservation) -> OperatorAction:
+        """The goal pose and gripper width for this instant."""
+        t = float(obs.t)
+        for key, pose in obs.objects.items():
+            self._seen[key] = pose
+        if self._nominal is None:
+            self._nominal = Pose(obs.ee_pose.position, top_down(yaw_of(obs.ee_pose.orientation)))
+            self._phase_t = t
+        getattr(self, f"_phase_{self.phase}")(obs, t)
+        if self._segment is not None:
+            self._nominal = self._segment.at(t)
+            self._watch_lag(obs, t)
+        goal = self._with_tremor(self._nominal, t)
+        return OperatorAction(self._clamp(goal, self._width), self._width, self.done)
+
+    # --- phases ----------------------------------------------------------------------
+    def _enter(self, phase: str, t: float) -> None:
+        self.phase = phase
+        self._phase_t = t
+        self._arrived_t = None
+
+    def _phase_start(self, obs: OperatorObservation, t: float) -> None:
+        self._next_task(t)
+
+    def _next_task(self, t: float) -> None:
+        if self.task_index >= len(self.tasks):
+            self._segment = None
+            self._enter("done", t)
+            return
+        self._task_retries = 0
+        self._enter("approach", t)
+
+    @property
+    def task(self) -> PlaceTask:
+        """The task being worked on."""
+        return self.tasks[min(self.task_index, len(self.tasks) - 1)]
+
+    def _phase_approach(self, obs: OperatorObservation, t: float) -> None:
+        block = self._seen.get(self.task.obj)
+        if block is None:
+            return  # not seen yet: wait where we are
+        if self._segment_end_phase != "approach":
+            self._width = self.open_width
+            self._move(obs, t, self._pregrasp(block, obs), careful=False, tag="approach")
+        if self._arrived(obs, t, 0.015):
+            self._enter("descend", t)
+
+    def _phase_descend(self, obs: OperatorObservation, t: float) -> None:
+        block = self._seen.get(self.task.obj)
+        if block is None:
+            return
+        if self._segment_end_phase != "descend":
+            target = self._grasp_pose(block, obs)
+            if np.linalg.norm(target.position[:2] - self._nominal.position[:2]) > 0.015:
+                self._enter("approach", t)  # the block moved: line up again
+                self._segment_end_phase = ""
+                return
+            self._move(obs, t, target, careful=True, tag="descend")
+        if self._arrived(obs, t, 0.005):
+            self._width = 0.0
+            self._width_ref = (t, obs.gripper_width)
+            self._segment_end_phase = ""
+            self._enter("close", t)
+
+    def _phase_close(self, obs: OperatorObservation, t: float) -> None:
+        if abs(obs.gripper_width - self._width_ref[1]) > 0.0005:
+            self._width_ref = (t, obs.gripper_width)
+        still = t - self._width_ref[0] >= 0.15
+        if (still and t - self._phase_t >= 0.3) or t - self._phase_t >= 1.5:
+            if obs.gripper_width < 0.004:  # closed on nothing: the grasp missed
+                self._enter("retry", t)
+                return
+            block = self._seen.get(self.task.obj)
+            self._lift_start_z = float(block.position[2]) if block is not None else -math.inf
+            self._enter("lift", t)
+
+    def _phase_lift(self, obs: OperatorObservation, t: float) -> None:
+        if self._segment_end_phase != "lift":
+            up = self._nominal.position.copy()
+            up[2] = self._carry_z(obs)
+            self._move(obs, t, Pose(up, self._nominal.orientation), careful=False, tag="lift")
+        if self._arrived(obs, t, 0.02):
+            block = self._seen.get(self.task.obj)
+            lifted = block is not None and block.position[2] > self._lift_start_z + 0.03
+            if lifted and self._holding(obs):
+                self._segment_end_phase = ""
+                self._enter("carry", t)
+            else:
+                self._enter("retry", t)
+
+    def _phase_retry(self, obs: OperatorObservation, t: float) -> None:
+        self._width = self.open_width
+        if t - self._phase_t < 0.5:
+            return  # let go and look again
+        self.retries += 1
+        self._task_retries += 1
+        self._segment_end_phase = ""
+        if self._task_retries >= MAX_RETRIES:
+            self.task_index += 1  # give up on this object
+            self._next_task(t)
+        else:
+            self._enter("approach", t)
+
+    def _phase_carry(self, obs: OperatorObservation, t: float) -> None:
+        if not self._holding(obs):
+            self._enter("retry", t)  # dropped it
+            return
+        if self._segment_end_phase != "carry":
+            place = self._place_ee_pose(obs, release=False)
+            if place is None:
+                return
+            self._move(obs, t, place, careful=False, tag="carry")
+        if self._arrived(obs, t, 0.015):
+            self._segment_end_phase = ""
+            self._enter("lower", t)
+
+    def _phase_lower(self, obs: OperatorObservation, t: float) -> None:
+        if not self._holding(obs):
+            self._enter("retry", t)
+            return
+        if self._segment_end_phase != "lower":
+            place = self._place_ee_pose(obs, release=True)
+            if place is None:
+                return
+            self._move(obs, t, place, careful=True, tag="lower")
+        if self._arrived(obs, t, 0.004):
+            self._width = self.open_width
+            self._enter("release", t)
+
+    def _phase_release(self, obs: OperatorObservation, t: float) -> None:
+        size = self.recipe.object(self.task.obj).size
+        opened = obs.gripper_width > min(size[0], size[1]) + 0.01
+        if (opened and t - self._phase_t >= 0.3) or t - self._phase_t >= 1.5:
+            self._segment_end_phase = ""
+            self._enter("retreat", t)
+
+    def _phase_retreat(self, obs: OperatorObservation, t: float) -> None:
+        if self._segment_end_phase != "retreat":
+            up = self._nominal.position.copy()
+            up[2] += RETREAT
+            self._move(obs, t, Pose(up, self._nominal.orientation), careful=False, tag="retreat")
+        if self._arrived(obs, t, 0.02):
+            self._segment_end_phase = ""
+            self.task_index += 1
+            self._next_task(t)
+
+    def _phase_done(self, obs: OperatorObservation, t: float) -> None:
+        self._segment = None  # hold still
+
+    # --- moves -----------------------------------------------------------------------
+    def _move(self, obs: OperatorObservation, t: float, end: Pose, careful: bool, tag: str) -> None:
+        """Start a minimum-jerk move to `end` from the last goal (or from the real hand if far)."""
+        start = self._nominal
+        if obs.ee_pose.distance(start) > REENGAGE:
+            start = Pose(obs.ee_pose.position, start.orientation)
+        factor = self.style.careful_factor if careful else 1.0
+        duration = move_duration(start, end, self.style.peak_speed * factor, self.style.peak_ang_speed, self.style.min_move_s)
+        self._segment = Segment(start, end, t + self.style.reaction_s, duration)
+        self._segment_end_phase = tag
+        self._careful = careful
+        self._arrived_t = None
+        self._lag_since = None
+
+    def _arrived(self, obs: OperatorObservation, t: float, tol: float) -> bool:
+        """The move is over and the hand is there (or has had SETTLE_TIMEOUT to get there)."""
+        seg = self._segment
+        if seg is None or not seg.finished(t):
+            return False
+        if self._arrived_t is None:
+            self._arrived_t = t
+        close = obs.ee_pose.distance(seg.end) <= tol and obs.ee_pose.angle_to(seg.end) <= math.radians(3.0)
+        return close or t - self._arrived_t >= SETTLE_TIMEOUT
+
+    def _watch_lag(self, obs: OperatorObservation, t: float) -> None:
+        """Restart the move from the real hand when the robot stopped following (refused goals)."""
+        seg = self._segment
+        if seg is None or seg.finished(t):
+            self._lag_since = None
+            return
+        if obs.ee_pose.distance(self._nominal) <= LAG_RESTART:
+            self._lag_since = None
+            return
+        if self._lag_since is None:
+            self._lag_since = t
+        elif t - self._lag_since >= LAG_TIME:
+            start = Pose(obs.ee_pose.position, self._nominal.orientation)
+            duration = move_duration(start, seg.end, self.style.peak_speed, self.style.peak_ang_speed, self.style.min_move_s)
+            self._segment = Segment(start, seg.end, t, duration)
+            self._nominal = self._segment.at(t)
+            self._lag_since = None
+
+    def _with_tremor(self, pose: Pose, t: float) -> Pose:
+        careful = self.phase in ("descend", "close", "lower", "release") or self.done
+        target = CAREFUL_NOISE if careful else 1.0
+        dt = 0.0 if self._last_t is None else max(0.0, t - self._last_t)
+        self._last_t = t
+        self._noise_scale += (target - self._noise_scale) * (1.0 - math.exp(-dt / NOISE_TAU))
+        return Pose(pose.position + self._noise_scale * self._noise.at(t), pose.orientation)
+
+    def _clamp(self, pose: Pose, width: float) -> Pose:
+        """Shift the goal so the hand's points stay WALL_MARGIN inside the workspace box."""
+        box = self.recipe.workspace.box
+        if box is None:
+            return pose
+        fingers = np.vstack([self._finger_vertices + [0.0, s * width / 2, 0.0] for s in (-1.0, 1.0)])
+        pts = pose.transform_points(np.vstack([np.zeros((1, 3)), self._ee_vertices, fingers]))
+        lo = np.asarray(box.min) + WALL_MARGIN
+        hi = np.asarray(box.max) - WALL_MARGIN
+        low, high = pts.min(axis=0), pts.max(axis=0)
+        shift = np.maximum(lo - low, 0.0) - np.maximum(high - hi, 0.0)
+        # a hand wider than the box on some axis cannot fit: centre it there
+        wide = (high - low) > (hi - lo)
+        shift[wide] = ((lo + hi) / 2 - (low + high) / 2)[wide]
+        return Pose(pose.position + shift, pose.orientation)
+
+    # --- geometry of the task -------------------------------------------------------
+    def _size(self, key: str) -> np.ndarray:
+        return np.asarray(self.recipe.object(key).size, dtype=float)
+
+    def _hand_yaw(self, obs: OperatorObservation) -> float:
+        return yaw_of(self._nominal.orientation)
+
+    def _pregrasp(self, block: Pose, obs: OperatorObservation) -> Pose:
+        yaw = grasp_yaw(yaw_of(block.orientation), self._hand_yaw(obs))
+        z = block.position[2] + half_height(self._size(self.task.obj), block) + HOVER
+        return Pose([block.position[0], block.position[1], z], top_down(yaw))
+
+    def _grasp_pose(self, block: Pose, obs: OperatorObservation) -> Pose:
+        yaw = grasp_yaw(yaw_of(block.orientation), self._hand_yaw(obs))
+        # EE at the block's centre height, but the fingertips a margin above the table
+        floor = self.recipe.table_height + self.finger_reach + WALL_MARGIN
+        return Pose([block.position[0], block.position[1], max(block.position[2], floor)], top_down(yaw))
+
+    def _top_of_everything(self, exclude: str) -> float:
+        tops = [self.recipe.table_height]
+        for spec in self.recipe.objects:
+            pose = self._seen.get(spec.key)
+            if spec.key != exclude and pose is not None:
+                tops.append(pose.position[2] + half_height(np.asarray(spec.size), pose))
+        return max(tops)
+
+    def _carry_z(self, obs: OperatorObservation) -> float:
+        """EE height that carries the block's bottom CARRY_CLEARANCE over every other object."""
+        key = self.task.obj
+        block = self._seen.get(key, obs.ee_pose)
+        below_ee = obs.ee_pose.position[2] - block.position[2]  # how far the block centre hangs below the EE
+        bottom = self._top_of_everything(key) + CARRY_CLEARANCE
+        return max(bottom + half_height(self._size(key), block) + below_ee, 0.12)
+
+    def _place_spot(self) -> tuple[np.ndarray, float] | None:
+        """Where the block's centre should end up, and the yaw its faces should line up with."""
+        task = self.task
+        h = half_height(self._size(task.obj), Pose())
+        if task.onto is not None:
+            base = self._seen.get(task.onto)
+            if base is None:
+                return None
+            base_h = half_height(self._base_size(task.onto), base)
+            return np.array([base.position[0], base.position[1], base.position[2] + base_h + h]), yaw_of(base.orientation)
+        if task.target is not None:
+            target = self._seen.get(task.target)
+            if target is None:
+                return None
+            z = max(float(target.position[2]), self.recipe.table_height + h)
+            return np.array([target.position[0], target.position[1], z]), yaw_of(target.orientation)
+        return None
+
+    def _base_size(self, key: str) -> np.ndarray:
+        for spec in (*self.recipe.objects, *self.recipe.targets):
+            if spec.key == key:
+                return np.asarray(spec.size, dtype=float)
+        raise KeyError(key)
+
+    def _place_ee_pose(self, obs: OperatorObservation, release: bool) -> Pose | None:
+        """EE pose that puts the held block at the place spot (over it at carry height, or at release)."""
+        spot = self._place_spot()
+        block = self._seen.get(self.task.obj)
+        if spot is None or block is None:
+            return None
+        where, ref_yaw = spot
+        ee = obs.ee_pose
+        # turn the hand so the block's faces line up with the spot's, by the smallest turn
+        turn = wrap_quarter(ref_yaw - yaw_of(block.orientation))
+        offset = block.position - ee.position
+        c, s = math.cos(turn), math.sin(turn)
+        offset_xy = np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])
+        pos = np.empty(3)
+        pos[:2] = where[:2] - offset_xy
+        if release:
+            pos[2] = where[2] + RELEASE_GAP - offset[2]
+        else:
+            pos[2] = max(self._carry_z(obs), where[2] - offset[2] + HOVER)
+        return Pose(pos, top_down(yaw_of(ee.orientation) + turn))
+
+    def _holding(self, obs: OperatorObservation) -> bool:
+        """The block looks to be in the hand: close to the EE point and the fingers not shut."""
+        block = self._seen.get(self.task.obj)
+        if block is None:
+            return True  # out of sight for a moment: assume nothing changed
+        size = self._size(self.task.obj)
+        near = np.linalg.norm(block.position - obs.ee_pose.position) <= 0.5 * float(np.max(size)) + 0.02
+        return bool(near and obs.gripper_width > 0.3 * float(min(size[0], size[1])))

@@ -1,0 +1,200 @@
+"""A simulated headset: an operator behind the headset's side of the UDP link.
+
+It knows only what a real headset app knows: the station's scene updates (hand pose,
+gripper width, objects by key, episode status). Each frame it asks its operator for a goal
+and sends it, with the keys it knows and the ones it was sent updates for but lacks.
+It presses start/stop when the operator says the task is done.
+"""
+
+from __future__ import annotations
+
+import random
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from democollect.geometry import Pose
+from democollect.link.endpoint import Address, HeadsetEndpoint
+from democollect.link.messages import Buttons, EpisodeState, HeadsetFrame, StationUpdate
+from democollect.link.scene_sync import HeadsetScene
+from democollect.operators import OperatorObservation, make_operator
+from democollect.recipes import Recipe
+
+
+@dataclass
+class HeadsetReport:
+    """What the headset saw of the link (its own side of every figure)."""
+
+    goals_sent: int = 0
+    send_times_ns: list[int] = field(default_factory=list)  # monotonic, one per goal sent
+    sent_seqs: list[int] = field(default_factory=list)
+    rtts_ns: list[int] = field(default_factory=list)  # send -> the update acknowledging that goal
+    updates_received: int = 0
+    episodes_seen: int = 0
+    presses: int = 0
+    last_state: str = "none"
+    stats: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Summary figures (not the raw lists)."""
+        rtt = np.asarray(self.rtts_ns, dtype=float) / 1e6
+        return {
+            "goals_sent": self.goals_sent,
+            "updates_received": self.updates_received,
+            "episodes_seen": self.episodes_seen,
+            "rtt_ms_p50": float(np.percentile(rtt, 50)) if rtt.size else None,
+            "rtt_ms_p99": float(np.percentile(rtt, 99)) if rtt.size else None,
+            "last_state": self.last_state,
+            "link": self.stats,
+        }
+
+
+class SimulatedHeadset:
+    """Runs an operator at a frame rate (with jitter) against a station over UDP."""
+
+    def __init__(
+        self,
+        recipe: Recipe,
+        station: Address,
+        operator: str = "scripted",
+        rate_hz: float | None = None,
+        seed: int = 0,
+        jitter: float = 0.1,
+        flood: bool = False,
+        host: str = "127.0.0.1",
+        port: int = 0,
+    ) -> None:
+        self.recipe = recipe
+        self.rate_hz = rate_hz or recipe.rates.headset_hz
+        self.jitter = jitter
+        self.flood = flood
+        self.seed = seed
+        self.endpoint = HeadsetEndpoint(station, host=host, port=port)
+        self.operator = make_operator(operator, recipe, seed)
+        self.scene = HeadsetScene()
+        self._rng = random.Random(seed)
+        self._stop = threading.Event()
+        self._report = HeadsetReport()
+        self._last: StationUpdate | None = None
+        self._buttons = Buttons()
+        self._episode_index = 0
+        self._episode_t0 = 0.0
+        self._done_pressed = False
+        self._send_ns: dict[int, int] = {}
+
+    def stop(self) -> None:
+        """Ask `run` to return (thread-safe)."""
+        self._stop.set()
+
+    def report(self) -> HeadsetReport:
+        """The figures so far."""
+        self._report.stats = self.endpoint.stats.counters()
+        return self._report
+
+    def run(self, duration_s: float | None = None) -> HeadsetReport:
+        """Send frames until stopped, the duration passes, or the station says it is done."""
+        period = 1.0 / self.rate_hz
+        start = time.monotonic()
+        tick = start
+        try:
+            while not self._stop.is_set():
+                now = time.monotonic()
+                if duration_s is not None and now - start >= duration_s:
+                    break
+                self._receive()
+                if self._last is not None and self._last.episode.state == EpisodeState.DONE:
+                    break
+                self._send_frame(now)
+                if self.flood:
+                    self._wait_for_answer(timeout_s=0.05)
+                    continue
+                tick += period
+                # Jitter moves each send around its slot without drifting the mean rate.
+                target = tick + self._rng.uniform(-self.jitter, self.jitter) * period
+                delay = target - time.monotonic()
+                if delay > 0:
+                    self._stop.wait(delay) if delay > 0.002 else time.sleep(delay)
+                elif delay < -0.5:  # a long stall: resynchronise rather than burst
+                    tick = time.monotonic()
+        finally:
+            self.report()
+            self.endpoint.close()
+        return self._report
+
+    # --- internals -----------------------------------------------------------------------
+
+    def _wait_for_answer(self, timeout_s: float) -> None:
+        import select
+
+        seq = self._report.sent_seqs[-1] if self._report.sent_seqs else 0
+        end = time.monotonic() + timeout_s
+        while self._last is None or self._last.goal.seq < seq:
+            remaining = end - time.monotonic()
+            if remaining <= 0 or self._stop.is_set():
+                return
+            select.select([self.endpoint.fileno()], [], [], remaining)
+            self._receive()
+
+    def _receive(self) -> None:
+        updates = self.endpoint.poll()
+        if not updates:
+            return
+        now_ns = time.monotonic_ns()
+        rep = self._report
+        for u in updates:
+            self.scene.apply(u)
+            rep.updates_received += 1
+            sent = self._send_ns.pop(u.goal.seq, None)
+            if sent is not None:
+                rep.rtts_ns.append(now_ns - sent)
+            self._last = u
+        ep = self._last.episode
+        rep.last_state = ep.state.name.lower()
+        if ep.state == EpisodeState.RECORDING and ep.index != self._episode_index:
+            self._episode_index = ep.index
+            self._episode_t0 = time.monotonic()
+            self._done_pressed = False
+            self.operator.reset(self.seed + ep.index - 1)
+            rep.episodes_seen += 1
+        if len(self._send_ns) > 4096:  # goals never answered (lost): forget the oldest
+            for k in sorted(self._send_ns)[:2048]:
+                del self._send_ns[k]
+
+    def _send_frame(self, now: float) -> None:
+        last = self._last
+        if last is None:
+            goal, width = Pose(), 0.0  # nothing known yet: the station refuses a far goal
+        elif last.episode.state == EpisodeState.RECORDING and not self._done_pressed:
+            obs = OperatorObservation(
+                t=now - self._episode_t0,
+                ee_pose=last.hand_pose,
+                gripper_width=last.gripper_width,
+                objects={k: o.pose for k, o in self.scene.objects.items() if o.pose is not None},
+            )
+            action = self.operator.act(obs)
+            goal, width = action.goal, action.gripper_width
+            if action.done:
+                self._buttons = self._buttons.press("start_stop")
+                self._done_pressed = True
+                self._report.presses += 1
+        else:
+            goal, width = last.hand_pose, last.gripper_width  # between episodes: hold the hand still
+        frame = HeadsetFrame(
+            goal_pose=goal,
+            gripper_width=width,
+            controller_pose=goal,
+            buttons=self._buttons,
+            known_keys=self.scene.known_keys,
+            unknown_keys=self.scene.unknown_keys,
+            station_seq_ack=last.seq if last is not None else 0,
+        )
+        sent_ns = time.monotonic_ns()
+        if self.endpoint.send(frame):
+            rep = self._report
+            rep.goals_sent += 1
+            rep.send_times_ns.append(sent_ns)
+            rep.sent_seqs.append(frame.seq)
+            self._send_ns[frame.seq] = sent_ns

@@ -1,0 +1,87 @@
+"""The station's hardware (or its simulation) for one recipe: robot, tracker, cameras.
+
+A `Rig` is what the teleop loop drives. For `sim_panda` it wraps the pybullet workcell
+(robot backend, ground-truth tracker, rendered cameras, recipe success); for a real robot
+it holds the hardware backend, the AprilTag tracker and real cameras, and knows no success
+(the operator labels the episode).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+from democollect.geometry import Pose
+from democollect.recipes import Recipe
+from democollect.robots.base import RobotBackend
+from democollect.vision.base import CameraSource, ObjectTracker
+
+
+@dataclass
+class Rig:
+    """Everything the loop touches, behind protocols."""
+
+    recipe: Recipe
+    backend: RobotBackend
+    tracker: ObjectTracker
+    cameras: CameraSource | None = None
+    reset_scene: Callable[[int], None] | None = None
+    success: Callable[[], bool] | None = None
+    target_poses: Callable[[], dict[str, Pose]] | None = None
+    close_hooks: list[Callable[[], None]] = field(default_factory=list)
+    is_sim: bool = False
+
+    def reset(self, seed: int) -> None:
+        """Put the scene back for a new episode (sim: re-randomise; hardware: nothing)."""
+        if self.reset_scene is not None:
+            self.reset_scene(seed)
+
+    def close(self) -> None:
+        """Release everything."""
+        for hook in self.close_hooks:
+            hook()
+
+
+def make_rig(recipe: Recipe, seed: int = 0) -> Rig:
+    """Build the rig the recipe's backend asks for."""
+    if recipe.robot.backend == "sim_panda":
+        return _make_sim_rig(recipe, seed)
+    if recipe.robot.backend == "frankapy":
+        from democollect.robots.frankapy_backend import FrankaPyBackend  # lazy: needs frankapy
+
+        backend = FrankaPyBackend(recipe)
+        # No camera tracker is built for hardware yet: the scene shows the hand only.
+        return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
+    raise ValueError(f"unknown robot backend {recipe.robot.backend!r}")
+
+
+class _NoObjects:
+    """A tracker that sees nothing (hardware without cameras)."""
+
+    def update(self, now_s: float) -> list:
+        return []
+
+
+def _make_sim_rig(recipe: Recipe, seed: int) -> Rig:
+    from democollect.sim.workcell import Workcell  # lazy: pybullet
+    from democollect.vision.sim_tracker import SimObjectTracker
+
+    cell = Workcell(recipe, seed=seed)
+    cameras = None
+    hooks = [cell.close]
+    if recipe.cameras:
+        from democollect.vision.sim_camera import SimCameraProcess, workcell_snapshot
+
+        cameras = SimCameraProcess(recipe, lambda: workcell_snapshot(cell))
+        hooks.insert(0, cameras.close)
+    return Rig(
+        recipe=recipe,
+        backend=cell.robot,
+        tracker=SimObjectTracker(cell, include_targets=True),  # targets are shown (and recorded) as static objects
+        cameras=cameras,
+        reset_scene=lambda s: cell.reset(seed=s),
+        success=cell.is_success,
+        target_poses=cell.target_poses,
+        close_hooks=hooks,
+        is_sim=True,
+    )

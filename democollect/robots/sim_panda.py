@@ -1,0 +1,317 @@
+"""The simulated Franka Panda (pybullet_data's URDF) behind the Arm / Gripper protocols.
+
+The arm tracks its goal like a real arm does, never by teleporting: at the IK rate a
+closed-loop damped-least-squares step (pybullet's Jacobian at the measured joint state,
+with a null-space pull toward the home joints) gives joint targets inside the joint
+limits, and the joint motors track them in POSITION_CONTROL capped at the recipe's
+`max_joint_velocity`. pybullet's own null-space `calculateInverseKinematics` was
+measured to leave a ~2 mm bias at the goal (its rest-pose pull is not projected out);
+the closed loop here converges to well under a millimetre.
+
+The end-effector frame is the Panda's grasp-target link, between the fingertips; its z
+axis points out of the hand (down, when the gripper points at the table) and the
+fingers open along its y axis.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from democollect.geometry import Pose
+from democollect.recipes import RobotSpec
+
+PANDA_URDF = "franka_panda/panda.urdf"
+ARM_JOINTS = list(range(7))
+FINGER_JOINTS = (9, 10)
+EE_LINK = 11  # panda_grasptarget, 0.105 m from the hand flange
+ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)  # N m, the Panda's joint torque limits
+LIMIT_MARGIN = 0.01  # rad kept clear of each joint limit
+# Per IK step the task-space error is clipped to these (the linearisation holds; the
+# arm then moves at the joint speed limit until close).
+MAX_STEP_POS = 0.05  # m
+MAX_STEP_ROT = 0.2  # rad
+DAMPING = 0.01  # damped-least-squares lambda
+NULLSPACE_GAIN = 0.5
+POSITION_GAIN = 0.1  # pybullet's default kp of the joint position motors
+_ZERO3 = [0.0, 0.0, 0.0]
+
+
+def _finite(x: np.ndarray, what: str) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{what} is not finite: {x}")
+    return x
+
+
+def _rotation_error(goal_q: tuple, q: tuple) -> tuple[float, float, float]:
+    """Axis-angle vector (world frame) rotating orientation q onto goal_q."""
+    gx, gy, gz, gw = goal_q
+    cx, cy, cz, cw = -q[0], -q[1], -q[2], q[3]  # conjugate of q
+    # d = goal * conj(q), as plain floats (this runs in the control loop)
+    dx = gw * cx + gx * cw + gy * cz - gz * cy
+    dy = gw * cy - gx * cz + gy * cw + gz * cx
+    dz = gw * cz + gx * cy - gy * cx + gz * cw
+    dw = gw * cw - gx * cx - gy * cy - gz * cz
+    if dw < 0:
+        dx, dy, dz, dw = -dx, -dy, -dz, -dw
+    s = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if s < 1e-12:
+        return (0.0, 0.0, 0.0)
+    k = 2.0 * math.atan2(s, dw) / s
+    return (dx * k, dy * k, dz * k)
+
+
+class SimPandaArm:
+    """The Panda's 7 joints tracking a goal end-effector pose (implements robots.base.Arm)."""
+
+    def __init__(self, client, body: int, spec: RobotSpec, physics_dt: float) -> None:
+        self._c = client
+        self._gains = [POSITION_GAIN] * len(ARM_JOINTS)
+        self._max_step = float(spec.max_joint_velocity) * physics_dt / POSITION_GAIN
+        self.home = np.asarray(spec.home_joints, dtype=float)
+        self.max_joint_velocity = float(spec.max_joint_velocity)
+        self.bind(body)
+        if np.any(self.home < self.lower) or np.any(self.home > self.upper):
+            raise ValueError(f"robot.home_joints {list(self.home)} lie outside the Panda's joint limits")
+        self._lo = self.lower + LIMIT_MARGIN
+        self._hi = self.upper - LIMIT_MARGIN
+        # calculateJacobian wants every movable joint: the 7 of the arm and both fingers
+        self._movable = [*ARM_JOINTS, *FINGER_JOINTS]
+        self._zeros = [0.0] * len(self._movable)
+        self._damp = DAMPING**2 * np.eye(6)
+        self._goal: Pose | None = None
+        self._targets = self.home.copy()
+
+    def bind(self, body: int) -> None:
+        """Drive this Panda body (after the world was rebuilt)."""
+        self._body = body
+        info = [self._c.getJointInfo(body, j) for j in ARM_JOINTS]
+        self.lower = np.array([i[8] for i in info])
+        self.upper = np.array([i[9] for i in info])
+
+    # --- the Arm protocol -------------------------------------------------------------
+    def go_to_pose(self, pose: Pose) -> None:
+        """Set the goal end-effector pose (world frame); the arm starts tracking it at once."""
+        _finite(pose.position, "goal position")
+        _finite(pose.orientation, "goal orientation")
+        self._set_goal(pose)
+
+    def _set_goal(self, pose: Pose) -> None:
+        self._goal = pose
+        self._goal_xyz = tuple(pose.position.tolist())
+        self._goal_xyzw = tuple(pose.orientation.tolist())
+
+    def get_pose(self) -> Pose:
+        """Current end-effector (grasp point) pose in the world frame."""
+        s = self._c.getLinkState(self._body, EE_LINK, computeForwardKinematics=True)
+        return Pose(s[4], s[5])
+
+    def get_joint_positions(self) -> np.ndarray:
+        """Joint positions (rad), shape (7,)."""
+        return np.array([s[0] for s in self._c.getJointStates(self._body, ARM_JOINTS)])
+
+    def get_joint_velocities(self) -> np.ndarray:
+        """Joint velocities (rad/s), shape (7,)."""
+        return np.array([s[1] for s in self._c.getJointStates(self._body, ARM_JOINTS)])
+
+    def hold(self) -> None:
+        """Stop: the goal becomes the current pose."""
+        self._set_goal(self.get_pose())
+        self._set_targets(self.get_joint_positions())
+
+    @property
+    def goal(self) -> Pose | None:
+        """The goal being tracked (None before the first go_to_pose / reset)."""
+        return self._goal
+
+    # --- driven by the backend --------------------------------------------------------
+    def reset(self) -> None:
+        """Put the arm at the home joints, at rest, tracking the home pose."""
+        for j, q in zip(ARM_JOINTS, self.home):
+            self._c.resetJointState(self._body, j, float(q), 0.0)
+        self._set_targets(self.home)
+        self._set_goal(self.get_pose())
+
+    def control(self) -> None:
+        """One IK step toward the goal from the measured state; sets the joint motor targets.
+
+        Written for speed (it runs at the IK rate, inside the physics loop): plain floats
+        for the 3- and 4-vectors, numpy only for the 6x7 algebra.
+        """
+        goal = self._goal
+        if goal is None:
+            return
+        c, body = self._c, self._body
+        q_all = [s[0] for s in c.getJointStates(body, self._movable)]
+        _, _, _, _, p, o = c.getLinkState(body, EE_LINK, computeForwardKinematics=True)
+        gx, gy, gz = self._goal_xyz
+        ex, ey, ez = gx - p[0], gy - p[1], gz - p[2]
+        n = math.sqrt(ex * ex + ey * ey + ez * ez)
+        if n > MAX_STEP_POS:
+            k = MAX_STEP_POS / n
+            ex, ey, ez = ex * k, ey * k, ez * k
+        rx, ry, rz = _rotation_error(self._goal_xyzw, o)
+        n = math.sqrt(rx * rx + ry * ry + rz * rz)
+        if n > MAX_STEP_ROT:
+            k = MAX_STEP_ROT / n
+            rx, ry, rz = rx * k, ry * k, rz * k
+        jac_lin, jac_ang = c.calculateJacobian(body, EE_LINK, _ZERO3, q_all, self._zeros, self._zeros)
+        jac = np.array(jac_lin + jac_ang)[:, :7]
+        q = np.array(q_all[:7])
+        pull = NULLSPACE_GAIN * (self.home - q)
+        # dq = J+ e + (I - J+ J) pull = pull + J+ (e - J pull), J+ = J^T (J J^T + l^2 I)^-1
+        y = np.linalg.solve(jac @ jac.T + self._damp, np.array([ex, ey, ez, rx, ry, rz]) - jac @ pull)
+        self._set_targets(q + pull + jac.T @ y, q)
+
+    def _set_targets(self, targets: np.ndarray, q: np.ndarray | None = None) -> None:
+        """Joint motor targets inside the limits, and no further from q than the speed limit allows.
+
+        pybullet's position motor asks for velocity kp * (target - q) / dt; capping the
+        step to max_joint_velocity * dt / kp caps the joint speed (one array call instead
+        of seven per-joint calls with maxVelocity).
+        """
+        if q is not None:
+            reach = self._max_step
+            targets = q + np.minimum(np.maximum(targets - q, -reach), reach)
+        self._targets = np.minimum(np.maximum(targets, self._lo), self._hi)
+        self._c.setJointMotorControlArray(
+            self._body, ARM_JOINTS, self._c.POSITION_CONTROL, targetPositions=self._targets.tolist(),
+            forces=ARM_FORCES, positionGains=self._gains,
+        )
+
+
+class SimPandaGripper:
+    """The Panda's two fingers as one parallel gripper (implements robots.base.Gripper)."""
+
+    def __init__(self, client, body: int, spec: RobotSpec) -> None:
+        self._c = client
+        self._body = body
+        limit = 2.0 * client.getJointInfo(body, FINGER_JOINTS[0])[9]  # 0.04 m per finger
+        self.max_width = float(min(spec.gripper_max_width, limit))
+        self.force = float(spec.settings.get("finger_force", 20.0))  # N per finger
+        self.speed = float(spec.settings.get("finger_speed", 0.05))  # m/s per finger
+        self._goal = self.max_width
+
+    def bind(self, body: int) -> None:
+        """Drive this Panda body (after the world was rebuilt)."""
+        self._body = body
+
+    def goto_gripper(self, width: float) -> None:
+        """Set the goal opening (m), clipped to 0..max_width; closing on an object squeezes it."""
+        width = float(width)
+        if not math.isfinite(width):
+            raise ValueError(f"gripper width is not finite: {width}")
+        goal = min(max(width, 0.0), self.max_width)
+        if goal != self._goal:  # the motors keep the last command; skip repeating it
+            self._goal = goal
+            self._command()
+
+    def get_gripper_width(self) -> float:
+        """Current opening width (m): the sum of both finger joints."""
+        return float(sum(s[0] for s in self._c.getJointStates(self._body, FINGER_JOINTS)))
+
+    @property
+    def goal(self) -> float:
+        """The goal width being tracked."""
+        return self._goal
+
+    def reset(self, width: float | None = None) -> None:
+        """Put the fingers at `width` (default fully open), at rest."""
+        self._goal = self.max_width if width is None else min(max(float(width), 0.0), self.max_width)
+        for j in FINGER_JOINTS:
+            self._c.resetJointState(self._body, j, self._goal / 2.0, 0.0)
+        self._command()
+
+    def _command(self) -> None:
+        for j in FINGER_JOINTS:
+            self._c.setJointMotorControl2(
+                self._body, j, self._c.POSITION_CONTROL, targetPosition=self._goal / 2.0, force=self.force, maxVelocity=self.speed
+            )
+
+
+class SimPandaBackend:
+    """The sim Panda arm + gripper; `advance(dt)` steps the physics (implements robots.base.RobotBackend).
+
+    The backend shares its pybullet client with the workcell that built the scene;
+    `close()` disconnects that client (the sim robot is the sim).
+    """
+
+    name = "sim_panda"
+
+    def __init__(self, client, spec: RobotSpec, physics_hz: float = 240.0, ik_hz: float | None = None) -> None:
+        if physics_hz <= 0:
+            raise ValueError(f"physics_hz must be > 0, got {physics_hz}")
+        self._c = client
+        self.physics_hz = float(physics_hz)
+        self.physics_dt = 1.0 / self.physics_hz
+        ik_hz = float(spec.settings.get("ik_hz", ik_hz if ik_hz is not None else physics_hz))
+        if ik_hz <= 0:
+            raise ValueError(f"ik_hz must be > 0, got {ik_hz}")
+        self.ik_hz = min(ik_hz, self.physics_hz)
+        self.spec = spec
+        self.body = self._load()
+        self.arm = SimPandaArm(client, self.body, spec, self.physics_dt)
+        self.gripper = SimPandaGripper(client, self.body, spec)
+        self.time = 0.0  # simulated seconds since reset
+        self.steps = 0  # physics steps since reset
+        self._accumulator = 0.0
+        self._ik_phase = 1.0
+
+    def _load(self) -> int:
+        base = self.spec.base_pose.to_pose()
+        body = self._c.loadURDF(
+            PANDA_URDF, base.position.tolist(), base.orientation.tolist(), useFixedBase=True,
+            flags=self._c.URDF_ENABLE_CACHED_GRAPHICS_SHAPES,
+        )
+        for j in FINGER_JOINTS:
+            # high friction, and anchored contacts (without the anchor a carried block creeps out)
+            self._c.changeDynamics(body, j, lateralFriction=2.0, spinningFriction=0.01, frictionAnchor=True)
+        return body
+
+    def reload(self) -> None:
+        """Load the Panda again into a world that was just cleared (`resetSimulation`); then `reset`."""
+        self.body = self._load()
+        self.arm.bind(self.body)
+        self.gripper.bind(self.body)
+
+    def reset(self) -> None:
+        """Home the arm, open the gripper, clear the clock."""
+        self.arm.reset()
+        self.gripper.reset()
+        self.time = 0.0
+        self.steps = 0
+        self._accumulator = 0.0
+        self._ik_phase = 1.0
+
+    def reset_clock(self) -> None:
+        """Start counting simulated time from zero (the episode starts now)."""
+        self.time = 0.0
+        self.steps = 0
+        self._accumulator = 0.0
+
+    def advance(self, dt: float) -> None:
+        """Let dt seconds pass: whole physics steps of physics_dt, the remainder carried over."""
+        dt = float(dt)
+        if not math.isfinite(dt) or dt < 0:
+            raise ValueError(f"advance needs a finite dt >= 0, got {dt}")
+        self._accumulator += dt
+        n = int((self._accumulator + 1e-9) / self.physics_dt)
+        self._accumulator = max(0.0, self._accumulator - n * self.physics_dt)
+        for _ in range(n):
+            self.step()
+
+    def step(self) -> None:
+        """One physics step, with an IK update first when one is due."""
+        if self._ik_phase >= 1.0:
+            self._ik_phase -= 1.0
+            self.arm.control()
+        self._ik_phase += self.ik_hz / self.physics_hz
+        self._c.stepSimulation()
+        self.steps += 1
+        self.time = self.steps * self.physics_dt
+
+    def close(self) -> None:
+        """Disconnect the simulation (safe to call twice)."""
+        self._c.disconnect()

@@ -1,0 +1,96 @@
+"""Builders of the recorded messages (the dicts of schemas/mcap/democollect.*.json).
+
+The teleop loop calls these only when a recording sink is attached, so a loop that does
+not record pays nothing for them.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol
+
+import numpy as np
+
+from democollect.geometry import Pose
+from democollect.link.messages import BUTTON_NAMES, HeadsetFrame
+from democollect.vision.base import ObjectState
+
+
+class RecordSink(Protocol):
+    """Where the loop's recorded messages go (an episode's Recorder, or a test's list)."""
+
+    def log(self, topic: str, message: dict, log_time_ns: int, publish_time_ns: int | None = None) -> None:
+        """Take one message; must not block."""
+
+
+def pose_dict(pose: Pose) -> dict[str, list[float]]:
+    """{"position": [...], "orientation": [...]} of a Pose."""
+    return {"position": pose.position.tolist(), "orientation": pose.orientation.tolist()}
+
+
+def headset_goal(frame: HeadsetFrame) -> dict[str, Any]:
+    """/headset/goal: the decoded goal, with the headset's seq and time."""
+    return {
+        "session_id": frame.session_id,
+        "seq": frame.seq,
+        "headset_time_ns": frame.sent_ns,
+        "goal_pose": pose_dict(frame.goal_pose),
+        "gripper_width": float(frame.gripper_width),
+        "controller_pose": pose_dict(frame.controller_pose),
+        "buttons": {name: frame.buttons.held(name) for name in BUTTON_NAMES},
+        "finger_bends": None if frame.finger_bends is None else [float(b) for b in frame.finger_bends],
+        "known_keys": list(frame.known_keys),
+        "unknown_keys": list(frame.unknown_keys),
+    }
+
+
+def robot_command(goal_seq: int, pose: Pose, width: float, outcome: str) -> dict[str, Any]:
+    """/robot/command: what was actually sent to the arm and gripper."""
+    return {"goal_seq": int(goal_seq), "pose": pose_dict(pose), "gripper_width": float(width), "outcome": outcome}
+
+
+def robot_state(pose: Pose, width: float, q: np.ndarray, dq: np.ndarray) -> dict[str, Any]:
+    """/robot/state: measured end-effector pose, gripper width, joints."""
+    return {
+        "ee_pose": pose_dict(pose),
+        "gripper_width": float(width),
+        "joint_positions": [float(v) for v in q],
+        "joint_velocities": [float(v) for v in dq],
+    }
+
+
+def object_states(states: list[ObjectState]) -> dict[str, Any]:
+    """/objects/state: every tracked object at one tracker update."""
+    return {
+        "objects": [
+            {
+                "key": s.key,
+                "pose": pose_dict(s.pose),
+                "velocity": [float(v) for v in s.velocity],
+                "angular_velocity": [float(v) for v in s.angular_velocity],
+                "visible": bool(s.visible),
+            }
+            for s in states
+        ]
+    }
+
+
+def object_lifecycle(event: str, key: str, type_: str = "block", size=(0, 0, 0), color=(0, 0, 0, 0), name: str = "") -> dict[str, Any]:
+    """/objects/lifecycle: an object entered ("create") or left ("delete") the scene."""
+    return {
+        "event": event,
+        "key": key,
+        "type": type_,
+        "size": [float(v) for v in size],
+        "color": [float(v) for v in color],
+        "name": name,
+    }
+
+
+def link_event(event: str, peer: str | None, detail: str = "") -> dict[str, Any]:
+    """/link/event: connected, lost, resumed, session_changed ..."""
+    return {"event": event, "peer": peer or "", "detail": detail}
+
+
+def episode_event(event: str, index: int, label: str | None = None, reason: str = "") -> dict[str, Any]:
+    """/episode/event: start, stop, label, pause, resume, error."""
+    return {"event": event, "index": int(index), "label": label, "reason": reason}

@@ -1,0 +1,119 @@
+"""Sim cameras rendered in a child process, so rendering never stalls the teleop loop.
+
+pybullet's CPU renderer takes tens of milliseconds for one 320x240 frame: in the loop it
+would cost several headset frames each time. Instead the loop hands a snapshot of the
+scene (arm joints, finger opening, object and target poses) to a child process that
+holds a replica of the workcell, poses it, renders each camera and JPEG-encodes the
+image. At most one snapshot is in flight; a snapshot offered while the child is busy is
+skipped (the frame rate drops, the loop does not). Frames carry the time of the snapshot
+they show, so they line up with the recorded robot state.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from democollect.geometry import Pose
+from democollect.recipes import CameraSpec, Recipe
+from democollect.vision.base import CameraFrame
+
+
+@dataclass(frozen=True)
+class SceneSnapshot:
+    """What the renderer needs to pose its replica."""
+
+    joints: list[float]  # 7 arm joints (rad)
+    gripper_width: float  # m, full opening
+    poses: dict[str, list[float]]  # key -> [x, y, z, qx, qy, qz, qw], objects and targets
+
+
+def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multiprocessing Connection
+    from democollect.recipes import recipe_from_yaml
+    from democollect.robots.sim_panda import ARM_JOINTS, FINGER_JOINTS
+    from democollect.sim.workcell import Workcell
+    from democollect.vision.camera_model import encode_jpeg
+
+    recipe = recipe_from_yaml(recipe_yaml, "<renderer>")
+    cell = Workcell(recipe, seed=0)
+    c, body = cell.client, cell.robot.body
+    specs = {s.name: s for s in recipe.cameras}
+    while True:
+        request = conn.recv()
+        if request is None:
+            break
+        t_ns, names, snap = request
+        for j, q in zip(ARM_JOINTS, snap.joints):
+            c.resetJointState(body, j, q)
+        for j in FINGER_JOINTS:
+            c.resetJointState(body, j, snap.gripper_width / 2.0)
+        for key, pose in snap.poses.items():
+            cell.set_object_pose(key, Pose.from_list(pose))
+        frames = [(name, t_ns, encode_jpeg(cell.render(specs[name]))) for name in names]
+        conn.send(frames)
+    cell.close()
+
+
+class SimCameraProcess:
+    """The recipe's sim cameras, rendered from snapshots in a child process."""
+
+    def __init__(self, recipe: Recipe, snapshot: Callable[[], SceneSnapshot]) -> None:
+        self.specs: dict[str, CameraSpec] = {s.name: s for s in recipe.cameras}
+        self._snapshot = snapshot
+        self.skipped = 0
+        self._busy = False
+        self._ready: list[CameraFrame] = []
+        ctx = mp.get_context("spawn")  # never fork a process holding a pybullet client
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_render_worker, args=(recipe.to_yaml(), child), name="sim-cameras", daemon=True)
+        self._proc.start()
+        child.close()
+
+    def capture(self, t_ns: int, names: list[str]) -> bool:
+        """Ask for frames of `names` showing the scene now; False (skipped) while busy."""
+        self._receive()
+        if self._busy:
+            self.skipped += 1
+            return False
+        self._conn.send((t_ns, names, self._snapshot()))
+        self._busy = True
+        return True
+
+    def frames(self) -> list[CameraFrame]:
+        """Frames finished since the last call."""
+        self._receive()
+        out, self._ready = self._ready, []
+        return out
+
+    def _receive(self) -> None:
+        if self._busy and self._conn.poll():
+            try:
+                batch = self._conn.recv()
+            except EOFError:
+                raise RuntimeError("the sim camera renderer process died") from None
+            self._busy = False
+            self._ready.extend(CameraFrame(name, t_ns, jpeg) for name, t_ns, jpeg in batch)
+
+    def close(self) -> None:
+        """Stop the child process."""
+        try:
+            self._conn.send(None)
+        except (OSError, BrokenPipeError):
+            pass
+        self._proc.join(timeout=5.0)
+        if self._proc.is_alive():
+            self._proc.kill()
+        self._conn.close()
+
+
+def workcell_snapshot(cell) -> SceneSnapshot:  # noqa: ANN001 - a sim Workcell
+    """The snapshot of a live workcell."""
+    arm, grip = cell.robot.arm, cell.robot.gripper
+    return SceneSnapshot(
+        joints=[float(q) for q in np.asarray(arm.get_joint_positions())],
+        gripper_width=float(grip.get_gripper_width()),
+        poses={k: p.to_list() for k, p in cell.poses().items()},
+    )

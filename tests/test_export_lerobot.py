@@ -1,0 +1,347 @@
+"""Record episodes (real MCAP files, the episode Recorder), export them, load them with LeRobot.
+
+The synthetic recordings (democollect/export/synthetic.py) keep every recorded sample,
+so the checks below recompute what each frame must hold from the recorded values
+themselves — the command in force, the bracketing state samples, the latest camera
+frame — independently of the exporter's code.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("lerobot")
+os.environ["HF_HUB_OFFLINE"] = "1"
+
+from democollect.episodes.channels import ROBOT_COMMAND, ROBOT_STATE, camera_image_topic, validate_message  # noqa: E402
+from democollect.episodes.reader import read_episode  # noqa: E402
+from democollect.export import ExportError, Tolerances, export_lerobot  # noqa: E402
+from democollect.export.features import ACTION, ACTION_NAMES, ENVIRONMENT, STATE, STATE_NAMES  # noqa: E402
+from democollect.export.synthetic import SyntheticSpec, SyntheticTruth, write_synthetic_episode  # noqa: E402
+from democollect.geometry import quat_angle, slerp  # noqa: E402
+from democollect.recipes import load_recipe  # noqa: E402
+
+FPS = 30
+REPO = "test/export"
+
+
+def _load(root: Path):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    return LeRobotDataset(REPO, root=root, video_backend="pyav")
+
+
+def _grid(truth: SyntheticTruth, with_camera: bool = True) -> np.ndarray:
+    """The frame times the docs promise: from the latest stream start to the earlier of stop / last state."""
+    firsts = [truth.start_ns, truth.state_t[0], truth.command_t[0], truth.objects_t[0]]
+    if with_camera and truth.camera_t.size:
+        firsts.append(truth.camera_t[0])
+    start = int(max(firsts))
+    stop = int(min(truth.stop_ns, truth.state_t[-1]))
+    n = (stop - start) * FPS // 1_000_000_000 + 1
+    return start + np.round(np.arange(n) * 1e9 / FPS).astype(np.int64)
+
+
+def _same_rotation(a: np.ndarray, b: np.ndarray, tol: float = 2e-3) -> bool:
+    return quat_angle(a, b) < tol
+
+
+def _expected_state(truth: SyntheticTruth, t: int) -> np.ndarray:
+    """Linear between the bracketing /robot/state samples, slerp for the orientation."""
+    i = int(np.searchsorted(truth.state_t, t, side="right")) - 1
+    j = min(i + 1, truth.state_t.size - 1)
+    t0, t1 = truth.state_t[i], truth.state_t[j]
+    w = 0.0 if t1 == t0 else (t - t0) / (t1 - t0)
+    a, b = truth.state[i], truth.state[j]
+    out = a + w * (b - a)
+    out[3:7] = slerp(a[3:7], b[3:7], w)
+    return out
+
+
+def _expected_action(truth: SyntheticTruth, t: int) -> np.ndarray:
+    """The last command at or before t."""
+    return truth.command[int(np.searchsorted(truth.command_t, t, side="right")) - 1]
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory) -> tuple[Path, list[SyntheticTruth]]:
+    """Two success episodes and one failure, each 3 s with a 320x240 camera at 15 Hz."""
+    d = tmp_path_factory.mktemp("recordings")
+    truths = [
+        write_synthetic_episode(d / f"ep{i}.mcap", SyntheticSpec(duration_s=3.0, seed=i, label=label), index=i)
+        for i, label in enumerate(["success", "failure", "success"])
+    ]
+    return d, truths
+
+
+@pytest.fixture(scope="module")
+def exported(recorded, tmp_path_factory):
+    """The default export (only success) of `recorded`, and the progress reports."""
+    d, truths = recorded
+    out = tmp_path_factory.mktemp("out") / "dataset"
+    seen = []
+    summary = export_lerobot([d], out, repo_id=REPO, fps=FPS, progress=seen.append)
+    return out, summary, seen
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory) -> Path:
+    """Two short state-only success episodes, for the checks that do not need video."""
+    d = tmp_path_factory.mktemp("small")
+    for i in range(2):
+        write_synthetic_episode(d / f"s{i}.mcap", SyntheticSpec(duration_s=1.0, seed=10 + i, camera_hz=0), index=i)
+    return d
+
+
+def test_synthetic_messages_follow_the_recording_contract(recorded) -> None:
+    d, _ = recorded
+    ep = read_episode(d / "ep0.mcap")
+    for topic, records in ep.messages.items():
+        for _t, msg in records[:3]:
+            validate_message(topic, msg)
+    assert ep.metadata["label"] == "success" and load_recipe("stack_blocks").to_yaml() == ep.metadata["recipe"]
+
+
+def test_summary_counts_and_skips_failures(exported, recorded) -> None:
+    out, summary, seen = exported
+    _, truths = recorded
+    assert summary.episodes_in == 3 and summary.episodes == 2 and summary.skipped == 1
+    assert summary.frames == sum(len(_grid(truths[i])) for i in (0, 2))
+    assert summary.skipped_reasons[0].path.endswith("ep1.mcap")
+    assert "failure" in summary.skipped_reasons[0].reason and "--only all" in summary.skipped_reasons[0].reason
+    assert [e.path.split("/")[-1] for e in summary.exported] == ["ep0.mcap", "ep2.mcap"]
+    assert summary.size_bytes > 0 and summary.seconds > 0 and summary.out == str(out)
+    d = summary.to_dict()
+    assert {"episodes", "frames", "skipped", "out", "episodes_in", "size_bytes", "seconds"} <= d.keys()
+    # Progress: once before, then after each recording, ending at the total.
+    assert [(p.done, p.total) for p in seen] == [(0, 3), (1, 3), (2, 3), (3, 3)]
+    assert [p.exported for p in seen[1:]] == [True, False, True]
+    assert seen[-1].frames == summary.frames
+    # Nothing left beside the dataset: the staging directory is gone.
+    assert sorted(p.name for p in out.parent.iterdir()) == ["dataset"]
+
+
+def test_lerobot_loads_offline_with_the_right_counts_and_features(exported, recorded) -> None:
+    out, summary, _ = exported
+    _, truths = recorded
+    ds = _load(out)
+    assert ds.num_episodes == 2
+    assert ds.num_frames == summary.frames == len(ds)
+    assert ds.fps == FPS and ds.meta.robot_type == "panda"
+    lengths = np.bincount(np.asarray(ds.hf_dataset["episode_index"]))
+    assert lengths.tolist() == [len(_grid(truths[0])), len(_grid(truths[2]))]
+    f = ds.features
+    assert f[STATE]["names"] == list(STATE_NAMES) and f[STATE]["shape"] == (15,)
+    assert f[ACTION]["names"] == list(ACTION_NAMES) and f[ACTION]["shape"] == (8,)
+    assert f[ENVIRONMENT]["shape"] == (16,) and f[ENVIRONMENT]["names"][:8] == [
+        "block_1.x", "block_1.y", "block_1.z", "block_1.qx", "block_1.qy", "block_1.qz", "block_1.qw", "block_1.visible"
+    ]
+    assert f["observation.images.front"]["dtype"] == "video"
+    assert f["observation.images.front"]["shape"] == (240, 320, 3)
+    for key in (STATE, ACTION, ENVIRONMENT):
+        assert len(f[key]["names"]) == f[key]["shape"][0]
+    assert ds[0]["task"] == load_recipe("stack_blocks").task
+
+
+def test_frames_hold_the_recorded_values(exported, recorded) -> None:
+    out, _, _ = exported
+    _, truths = recorded
+    ds = _load(out)
+    episode = np.asarray(ds.hf_dataset["episode_index"])
+    state = np.asarray(ds.hf_dataset[STATE], dtype=np.float64)
+    action = np.asarray(ds.hf_dataset[ACTION], dtype=np.float64)
+    env = np.asarray(ds.hf_dataset[ENVIRONMENT], dtype=np.float64)
+    for ep, truth in ((0, truths[0]), (1, truths[2])):
+        rows = np.flatnonzero(episode == ep)
+        grid = _grid(truth)
+        assert rows.size == grid.size
+        for k in range(0, grid.size, 7):
+            t = int(grid[k])
+            s, a = state[rows[k]], action[rows[k]]
+            want_s, want_a = _expected_state(truth, t), _expected_action(truth, t)
+            np.testing.assert_allclose(s[[0, 1, 2, 7, *range(8, 15)]], want_s[[0, 1, 2, 7, *range(8, 15)]], atol=1e-6)
+            assert _same_rotation(s[3:7], want_s[3:7], 1e-5)
+            np.testing.assert_allclose(a[[0, 1, 2, 7]], want_a[[0, 1, 2, 7]], atol=1e-6)  # held, not interpolated
+            assert np.allclose(np.abs(a[3:7]), np.abs(want_a[3:7]), atol=1e-6)  # the same quaternion, up to sign
+            # block_2 is hidden from 1.0 to 1.6 s: its visible flag follows the latest object update.
+            i = int(np.searchsorted(truth.objects_t, t, side="right")) - 1
+            assert env[rows[k], 15] == float(truth.objects[i]["block_2"][1])
+        # Orientations keep one sign along the episode, although the recording flips (w >= 0).
+        for q in (state[rows, 3:7], action[rows, 3:7], env[rows, 3:7]):
+            assert np.all(np.sum(q[1:] * q[:-1], axis=1) > 0.9)
+        assert env[rows, 15].min() == 0.0 and env[rows, 15].max() == 1.0
+
+
+def test_video_frames_decode_and_are_the_latest_camera_frame(exported, recorded) -> None:
+    out, _, _ = exported
+    _, truths = recorded
+    ds = _load(out)
+    grid = _grid(truths[0])
+    for k in (0, 1, 17, 40, grid.size - 1):
+        item = ds[k]
+        img = item["observation.images.front"]
+        assert tuple(img.shape) == (3, 240, 320)
+        i = int(np.searchsorted(truths[0].camera_t, grid[k], side="right")) - 1
+        level = float(img.mean()) * 255
+        # Flat grey frames, levels 20 apart: the decoded frame is the latest one at or before t.
+        assert abs(level - truths[0].camera_level[i]) < 6, (k, level, truths[0].camera_level[i])
+
+
+def test_only_all_keeps_failures(recorded, tmp_path) -> None:
+    d, _ = recorded
+    summary = export_lerobot([d / "ep1.mcap", d / "ep0.mcap"], tmp_path / "all", repo_id=REPO, fps=FPS, only="all")
+    assert summary.episodes == 2 and summary.skipped == 0
+    assert [e.label for e in summary.exported] == ["failure", "success"]
+    assert _load(tmp_path / "all").num_episodes == 2
+
+
+def test_existing_output_is_refused_then_replaced_with_overwrite(small, tmp_path) -> None:
+    out = tmp_path / "ds"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    with pytest.raises(ExportError, match="already exists.*--overwrite"):
+        export_lerobot([small], out, repo_id=REPO)
+    assert (out / "keep.txt").read_text() == "mine"
+    summary = export_lerobot([small], out, repo_id=REPO, overwrite=True)
+    assert summary.episodes == 2 and not (out / "keep.txt").exists()
+    assert _load(out).num_episodes == 2
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ds"]
+
+
+def test_failure_part_way_leaves_nothing_behind(small, tmp_path) -> None:
+    def boom(p) -> None:
+        if p.done == 1:
+            raise RuntimeError("disk on fire")
+
+    out = tmp_path / "ds"
+    with pytest.raises(ExportError, match="disk on fire"):
+        export_lerobot([small], out, repo_id=REPO, progress=boom)
+    assert list(tmp_path.iterdir()) == []  # no dataset, no staging directory
+
+    # With --overwrite, a failed export keeps the previous dataset as it was.
+    export_lerobot([small / "s0.mcap"], out, repo_id=REPO)
+    with pytest.raises(ExportError):
+        export_lerobot([small], out, repo_id=REPO, overwrite=True, progress=boom)
+    assert _load(out).num_episodes == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ds"]
+
+
+def test_gappy_episodes_are_skipped_unless_kept(tmp_path) -> None:
+    d = tmp_path / "rec"
+    write_synthetic_episode(d / "gap.mcap", SyntheticSpec(duration_s=1.5, camera_hz=0, gaps=((ROBOT_STATE, 0.5, 0.8),)))
+    with pytest.raises(ExportError, match="no episode to export") as err:
+        export_lerobot([d], tmp_path / "a", repo_id=REPO)
+    reason = err.value.summary.skipped_reasons[0].reason
+    assert "stale" in reason and "state" in reason and "--keep-gappy" in reason
+    assert not (tmp_path / "a").exists()
+    summary = export_lerobot([d], tmp_path / "b", repo_id=REPO, keep_gappy=True)
+    # A 300 ms hole with a 50 ms tolerance: frames 0.55..0.75 s have no state sample near.
+    assert summary.episodes == 1 and 4 <= summary.exported[0].stale_frames <= 8
+
+
+def test_a_held_command_is_not_a_gap_and_a_pause_is_exempt_from_a_limit(tmp_path) -> None:
+    d = tmp_path / "rec"
+    truth = write_synthetic_episode(d / "p.mcap", SyntheticSpec(duration_s=3.0, camera_hz=0, pause=(1.0, 2.5)))
+    write_synthetic_episode(
+        tmp_path / "quiet" / "q.mcap", SyntheticSpec(duration_s=3.0, camera_hz=0, gaps=((ROBOT_COMMAND, 1.0, 2.5),))
+    )
+    limit = Tolerances(command_s=0.5)
+    summary = export_lerobot([d], tmp_path / "ds", repo_id=REPO, tolerances=limit)
+    assert summary.episodes == 1 and summary.exported[0].stale_frames == 0  # paused: exempt
+    action = np.asarray(_load(tmp_path / "ds").hf_dataset[ACTION], dtype=np.float64)
+    grid = _grid(truth, with_camera=False)
+    paused = np.flatnonzero((grid >= truth.start_ns + 1_050_000_000) & (grid < truth.start_ns + 2_450_000_000))
+    last = _expected_action(truth, int(grid[paused[0]]))
+    np.testing.assert_allclose(action[paused][:, :3], np.tile(last[:3], (paused.size, 1)), atol=1e-6)
+    # 1.5 s without a new command and no pause: only a set limit flags it (about 1 s of frames).
+    quiet = export_lerobot([tmp_path / "quiet"], tmp_path / "q1", repo_id=REPO, tolerances=limit, keep_gappy=True)
+    assert 27 <= quiet.exported[0].stale_frames <= 33
+    assert export_lerobot([tmp_path / "quiet"], tmp_path / "q2", repo_id=REPO).exported[0].stale_frames == 0
+
+
+def test_bad_recordings_are_reported_and_bad_messages_dropped(small, tmp_path) -> None:
+    d = tmp_path / "rec"
+    d.mkdir()
+    shutil.copy(small / "s0.mcap", d / "a_good.mcap")
+    data = (small / "s1.mcap").read_bytes()
+    (d / "b_cut.mcap").write_bytes(data[: len(data) // 2])  # a recorder killed mid-episode
+    (d / "c_junk.mcap").write_bytes(b"not an mcap file at all")
+    write_synthetic_episode(d / "d_bad_msgs.mcap", SyntheticSpec(duration_s=1.0, camera_hz=0, bad_state_every=5))
+    write_synthetic_episode(d / "e_other.mcap", SyntheticSpec(duration_s=1.0, camera_hz=0), load_recipe("pick_place"))
+    summary = export_lerobot([d], tmp_path / "ds", repo_id=REPO)
+    assert [Path(e.path).name for e in summary.exported] == ["a_good.mcap", "d_bad_msgs.mcap"]
+    reasons = {Path(s.path).name: s.reason for s in summary.skipped_reasons}
+    assert "democollect recover" in reasons["b_cut.mcap"]
+    assert "not an MCAP file" in reasons["c_junk.mcap"]
+    assert "differ" in reasons["e_other.mcap"] and "block_1" in reasons["e_other.mcap"]
+    bad = summary.exported[1]
+    assert bad.dropped[ROBOT_STATE] == 18 and bad.stale_frames == 0  # 91 samples, every 5th malformed
+
+
+def test_a_camera_stream_that_stops_is_flagged(tmp_path) -> None:
+    d = tmp_path / "rec"
+    cam = camera_image_topic("front")
+    write_synthetic_episode(d / "c.mcap", SyntheticSpec(duration_s=2.0, gaps=((cam, 1.0, 2.1),)))
+    summary = export_lerobot([d], tmp_path / "ds", repo_id=REPO, keep_gappy=True)
+    # The camera tolerance is 0.25 s (or two periods of the recipe's 10 fps): frames after ~1.25 s are stale.
+    assert 18 <= summary.exported[0].stale_frames <= 24
+
+
+def test_clear_errors_before_any_work(small, tmp_path) -> None:
+    with pytest.raises(ExportError, match="no such file"):
+        export_lerobot([tmp_path / "missing"], tmp_path / "ds")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ExportError, match=r"no recordings \(\*\.mcap\)"):
+        export_lerobot([tmp_path / "empty"], tmp_path / "ds")
+    with pytest.raises(ExportError, match="whole number"):
+        export_lerobot([small], tmp_path / "ds", fps=29.97)
+    with pytest.raises(ExportError, match="only must be one of"):
+        export_lerobot([small], tmp_path / "ds", only="failure")
+    assert not (tmp_path / "ds").exists()
+
+
+def test_objects_absent_or_never_seen(tmp_path) -> None:
+    d = tmp_path / "rec"
+    recipe = load_recipe("stack_blocks")
+    truth = write_synthetic_episode(
+        d / "a.mcap", SyntheticSpec(duration_s=1.5, camera_hz=0, hidden=None, absent=("block_2", 0.5, 1.0))
+    )
+    write_synthetic_episode(d / "b.mcap", SyntheticSpec(duration_s=1.0, camera_hz=0, absent=("block_2", 0.0, 9.0)), index=1)
+    export_lerobot([d], tmp_path / "ds", repo_id=REPO)
+    ds = _load(tmp_path / "ds")
+    episode = np.asarray(ds.hf_dataset["episode_index"])
+    env = np.asarray(ds.hf_dataset[ENVIRONMENT], dtype=np.float64)
+    a, b = env[episode == 0], env[episode == 1]
+    grid = _grid(truth, with_camera=False)
+    latest = np.searchsorted(truth.objects_t, grid, side="right") - 1
+    present = np.array(["block_2" in truth.objects[i] for i in latest])
+    assert not present.all() and present.any()
+    assert np.array_equal(a[:, 15], present.astype(float))  # not visible while left out of the updates
+    assert np.allclose(a[:, 8:11], [0.5, -0.12, 0.02], atol=1e-6)  # block_2 rests: pose kept throughout
+    # Never reported: the recipe's nominal pose, never visible.
+    nominal = recipe.object("block_2").pose.to_pose()
+    assert np.allclose(b[:, 8:11], nominal.position) and np.allclose(np.abs(b[:, 11:15]), np.abs(nominal.orientation))
+    assert (b[:, 15] == 0).all() and (b[:, 7] == 1).all()
+
+
+def test_unlabelled_episodes_need_only_all(tmp_path) -> None:
+    d = tmp_path / "rec"
+    write_synthetic_episode(d / "u.mcap", SyntheticSpec(duration_s=1.0, camera_hz=0, label=None))
+    with pytest.raises(ExportError) as err:
+        export_lerobot([d], tmp_path / "a", repo_id=REPO)
+    assert "label is missing" in err.value.summary.skipped_reasons[0].reason
+    summary = export_lerobot([d], tmp_path / "b", repo_id=REPO, only="all")
+    assert summary.episodes == 1 and summary.exported[0].label is None
+
+
+def test_missing_lerobot_is_a_clear_error(small, tmp_path, monkeypatch) -> None:
+    monkeypatch.setitem(sys.modules, "lerobot.datasets.lerobot_dataset", None)  # import now fails
+    with pytest.raises(ExportError, match=r"pip install 'democollect\[lerobot\]'"):
+        export_lerobot([small], tmp_path / "ds")
+    assert list(tmp_path.iterdir()) == []
