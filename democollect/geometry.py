@@ -126,6 +126,18 @@ class Pose:
         object.__setattr__(self, "orientation", normalize_quat(np.asarray(self.orientation, dtype=float).reshape(4)))
 
     @classmethod
+    def trusted(cls, position: np.ndarray, orientation: np.ndarray) -> "Pose":
+        """A Pose from float arrays already of shape (3,) and a unit (4,) quaternion, unchecked.
+
+        For hot paths (decoding, simulator reads) where the checks of the normal constructor
+        cost more than the work; callers guarantee the shapes and the unit norm.
+        """
+        p = object.__new__(cls)
+        object.__setattr__(p, "position", position)
+        object.__setattr__(p, "orientation", orientation)
+        return p
+
+    @classmethod
     def from_list(cls, values: list[float] | np.ndarray) -> "Pose":
         """Pose from [x, y, z, qx, qy, qz, qw]."""
         v = np.asarray(values, dtype=float)

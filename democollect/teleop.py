@@ -18,14 +18,14 @@ from __future__ import annotations
 import select
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from democollect import streams
 from democollect.episodes import channels as ch
 from democollect.episodes import foxglove as fox
-from democollect.geometry import Pose
+from democollect.geometry import Pose, quat_conjugate, quat_multiply
 from democollect.link.endpoint import StationEndpoint
 from democollect.link.messages import (
     BlockReason,
@@ -85,6 +85,42 @@ class LoopStats:
         return (n - 1) / span if span > 0 else 0.0
 
 
+class Clutch:
+    """Re-anchors the operator's goals after an un-pause, as a clutch does.
+
+    While paused the operator moves their hand freely; on un-pause the first goal is taken to
+    mean "the hand where it is held", and later goals move the hand by as much as the
+    controller moves from there. A reset releases the clutch (goals are absolute again).
+    """
+
+    def __init__(self) -> None:
+        self._anchor: tuple[Pose, Pose] | None = None  # (held pose, goal) at engagement
+        self._pending = False
+
+    def engage_on_next_goal(self) -> None:
+        """The next goal anchors the mapping."""
+        self._pending = True
+
+    def release(self) -> None:
+        """Goals are absolute again."""
+        self._anchor, self._pending = None, False
+
+    def map(self, goal: Pose, held: Pose) -> Pose:
+        """The goal the safety filter sees: controller motion since the anchor, applied to the held pose.
+
+        Translation in world axes (moving the hand right moves the gripper right), rotation as
+        a world-frame offset, so turning the wrist turns the gripper the same way.
+        """
+        if self._pending:
+            self._anchor = (held, goal)
+            self._pending = False
+        if self._anchor is None:
+            return goal
+        h, g0 = self._anchor
+        turn = quat_multiply(h.orientation, quat_conjugate(g0.orientation))
+        return Pose(h.position + (goal.position - g0.position), quat_multiply(turn, goal.orientation))
+
+
 class TeleopStation:
     """The station side of the rig: owns the loop, not the episode lifecycle."""
 
@@ -101,6 +137,7 @@ class TeleopStation:
         self._headset_unknown: list[str] = []
         self.stats = LoopStats()
         self.sink: streams.RecordSink | None = None
+        self.clutch = Clutch()
         self.episode = EpisodeStatus()
         self.accepting_goals = True  # False while resetting: goals are answered, not applied
         self.paused = False
@@ -130,6 +167,7 @@ class TeleopStation:
         """Make the robot's present pose the safe command (after a reset or at start)."""
         arm, grip = self.rig.backend.arm, self.rig.backend.gripper
         self.safety.reset(arm.get_pose(), grip.get_gripper_width(), time.monotonic())
+        self.clutch.release()
         self._sent_command = None
         self._objects = self._observe(time.monotonic())
 
@@ -190,15 +228,17 @@ class TeleopStation:
         t_ns = time.time_ns()
         sink = self.sink
         for frame in frames:
-            self.stats.goals_received += 1
             self._note_session(frame, t_ns)
             self._count_presses(frame)
+            if not frame.goal_valid:
+                continue  # a hello or lost tracking: answered, never applied; the deadman runs on
+            self.stats.goals_received += 1
             if sink is not None:
                 sink.log(ch.HEADSET_GOAL, streams.headset_goal(frame), t_ns, frame.sent_ns)
             if not self.accepting_goals:
                 self._feedback = GoalFeedback(GoalStatus.BLOCKED, BlockReason.NOT_READY, "station resetting", frame.seq, frame.sent_ns)
                 continue
-            decision = self.safety.on_goal(frame.goal_pose, frame.gripper_width, now, frame.seq)
+            decision = self.safety.on_goal(self.clutch.map(frame.goal_pose, self.safety.command[0]), frame.gripper_width, now, frame.seq)
             self._on_decision(decision, frame.seq, frame.sent_ns, t_ns)
         self._headset_known, self._headset_unknown = frames[-1].known_keys, frames[-1].unknown_keys
         self._apply_command(t_ns, frames[-1].seq)
@@ -231,16 +271,19 @@ class TeleopStation:
         t_ns = time.time_ns()
         decision = self.safety.tick(now)
         if decision is not None:
-            self._on_decision(decision, decision.seq, 0, t_ns)
+            # not a reply to a goal: the feedback keeps echoing the latest goal's seq and time
+            self._on_decision(decision, self._feedback.seq, self._feedback.sent_ns, t_ns)
             if decision.outcome == "held_link_lost":
                 self._set_link(LinkState.HOLD, t_ns, decision.reason)
         self._apply_command(t_ns, -1)
         dt = min(now - self._last_advance, 0.1)  # a stalled machine must not make the sim leap
         self._last_advance = now
-        self.rig.backend.advance(dt)
+        self._advance_serving_goals(dt)
         self._next_control += self._control_dt
         if self._next_control < now:  # fell behind: skip, do not burst
             self._next_control = now + self._control_dt
+        if select.select([self.endpoint.fileno()], [], [], 0)[0]:
+            self._serve_pending()
         self._objects = self._observe(now)
         sink = self.sink
         if sink is not None:
@@ -258,6 +301,38 @@ class TeleopStation:
                 self._last_stats_log = now
                 sink.log(ch.LINK_STATS, self.endpoint.stats.counters(), t_ns)
 
+    def _episode_status(self) -> EpisodeStatus:
+        ep = self.episode  # the manager's view; pause and link state are the loop's own
+        if ep.paused == self.paused and ep.link == self.link_state:
+            return ep
+        self.episode = replace(ep, paused=self.paused, link=self.link_state)
+        return self.episode
+
+    def _advance_serving_goals(self, dt: float) -> None:
+        """Let robot time pass in physics-step slices, answering any goal that arrives between them.
+
+        A goal landing mid-tick then waits for one physics step, not the whole tick.
+        """
+        backend = self.rig.backend
+        step = getattr(backend, "physics_dt", None)
+        if not step:
+            backend.advance(dt)
+            return
+        fd = self.endpoint.fileno()
+        while dt > 1e-9:
+            piece = min(step, dt)
+            backend.advance(piece)
+            dt -= piece
+            if select.select([fd], [], [], 0)[0]:
+                self._serve_pending()
+
+    def _serve_pending(self) -> None:
+        frames = self.endpoint.poll()
+        if frames:
+            now = time.monotonic()
+            self._handle_frames(frames, now)
+            self._send_update(now)
+
     def _send_update(self, now: float) -> None:
         backend = self.rig.backend
         delta = self.sync.step(self._objects, self._headset_known, self._headset_unknown)
@@ -266,7 +341,7 @@ class TeleopStation:
                 hand_pose=backend.arm.get_pose(),
                 gripper_width=backend.gripper.get_gripper_width(),
                 goal=self._feedback,
-                episode=self.episode,
+                episode=self._episode_status(),
             )
         )
         if self.endpoint.peer is not None:
@@ -310,7 +385,11 @@ class TeleopStation:
     def set_paused(self, paused: bool) -> None:
         """Pause or resume control (A button, or the terminal)."""
         self.paused = paused
-        self.safety.set_paused(paused, time.monotonic())
+        decision = self.safety.set_paused(paused, time.monotonic())
+        if decision is not None:
+            self._on_decision(decision, self._feedback.seq, self._feedback.sent_ns, time.time_ns())
+        if not paused:
+            self.clutch.engage_on_next_goal()
         if self.sink is not None:
             self.sink.log(ch.EPISODE_EVENT, streams.episode_event("pause" if paused else "resume", self.episode.index), time.time_ns())
 

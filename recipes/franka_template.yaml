@@ -2,7 +2,7 @@
 # objects, targets and cameras of your task. Set-up and every key: docs/hardware.md;
 # the other fields are those of any recipe (docs/recipes.md).
 name: franka_template
-task: "Pick up the block and place it on the target."
+task: "Hardware template task: pick up the block and place it on the target square."
 robot:
   backend: frankapy
   robot_type: panda

@@ -234,15 +234,15 @@ def test_failure_part_way_leaves_nothing_behind(small, tmp_path) -> None:
 
 def test_gappy_episodes_are_skipped_unless_kept(tmp_path) -> None:
     d = tmp_path / "rec"
-    write_synthetic_episode(d / "gap.mcap", SyntheticSpec(duration_s=1.5, camera_hz=0, gaps=((ROBOT_STATE, 0.5, 0.8),)))
+    write_synthetic_episode(d / "gap.mcap", SyntheticSpec(duration_s=1.5, camera_hz=0, gaps=((ROBOT_STATE, 0.5, 1.0),)))
     with pytest.raises(ExportError, match="no episode to export") as err:
         export_lerobot([d], tmp_path / "a", repo_id=REPO)
     reason = err.value.summary.skipped_reasons[0].reason
     assert "stale" in reason and "state" in reason and "--keep-gappy" in reason
     assert not (tmp_path / "a").exists()
     summary = export_lerobot([d], tmp_path / "b", repo_id=REPO, keep_gappy=True)
-    # A 300 ms hole with a 50 ms tolerance: frames 0.55..0.75 s have no state sample near.
-    assert summary.episodes == 1 and 4 <= summary.exported[0].stale_frames <= 8
+    # A 500 ms hole with a 0.1 s tolerance: frames from 0.6 to 0.9 s have no state sample near.
+    assert summary.episodes == 1 and 7 <= summary.exported[0].stale_frames <= 10
 
 
 def test_a_held_command_is_not_a_gap_and_a_pause_is_exempt_from_a_limit(tmp_path) -> None:

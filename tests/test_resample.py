@@ -16,6 +16,7 @@ from democollect.export.resample import (
     interpolate_quats,
     interpolate_vectors,
     seconds_to_ns,
+    slerp_rows,
 )
 from democollect.geometry import normalize_quat, quat_angle, quat_from_axis_angle, quat_multiply, slerp
 
@@ -157,3 +158,19 @@ def test_interpolated_values_stay_within_bracketing_samples(ts, vs, tol_ms) -> N
 def test_seconds_to_ns() -> None:
     assert seconds_to_ns(0.05) == 50 * MS
     assert seconds_to_ns(1) == 1_000_000_000
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(st.floats(-1, 1, allow_nan=False), min_size=4, max_size=4).filter(lambda q: np.linalg.norm(q) > 0.1),
+    st.lists(st.floats(-1, 1, allow_nan=False), min_size=4, max_size=4).filter(lambda q: np.linalg.norm(q) > 0.1),
+    st.floats(0, 1),
+    st.booleans(),
+)
+def test_vectorised_slerp_is_geometry_slerp(a, b, t, near) -> None:
+    a = np.asarray(a)
+    if near:  # within the linear-blend threshold of geometry.slerp
+        b = a + 0.01 * np.asarray(b)
+    want = slerp(a, np.asarray(b), t)
+    got = slerp_rows(a[None], np.asarray(b)[None], np.array([t]))[0]
+    np.testing.assert_allclose(got, want, atol=1e-12)

@@ -113,6 +113,27 @@ def test_jump_holds_until_reengaged() -> None:
     assert f.on_goal(Pose(held + [0.01, 0, 0], DOWN), 0.04, 0.2, 9).outcome == "reengaged"
 
 
+@pytest.mark.parametrize("mode", ["reject", "clamp"])
+def test_a_goal_far_from_the_command_is_not_followed(mode: str) -> None:
+    """The hand walks out through the wall in small steps and comes back in 40 cm away: the
+    robot, held at the wall, does not race there - it waits to be re-engaged."""
+    f = engaged(mode, jump_threshold=0.15)
+    t, seq, decisions = 0.001, 0, []
+    for x in np.arange(0.61, 1.0, 0.01):  # out through x_max (the hand stops at x 0.818)
+        t, seq = t + 0.011, seq + 1
+        decisions.append(f.on_goal(at(float(x)), 0.04, t, seq))
+    first = next(d for d in decisions if d.outcome == "rejected_jump")
+    assert "mm from the command" in first.reason and first.goal_pose.position[0] > 0.95
+    assert f.state == "waiting_reengage"
+    held = f.command[0].position.copy()
+    assert held[0] <= 0.818
+    for y in np.arange(0.0, 0.2, 0.01):  # back inside, far from the robot
+        t, seq = t + 0.011, seq + 1
+        assert f.on_goal(at(0.6, y=float(y)), 0.04, t, seq).outcome == "rejected_jump"
+        f.tick(t + 0.005)
+    assert np.array_equal(f.command[0].position, held)
+
+
 def test_deadman_holds_and_resumes_only_near() -> None:
     f = engaged(link_timeout=0.25)
     f.on_goal(at(0.65), 0.04, 0.1, 1)

@@ -78,6 +78,11 @@ def test_default_panda_polytope_and_finger_spread() -> None:
     w = poly.vertices_world(Pose([0.5, 0.0, 0.3], DOWN), 0.04)
     assert np.allclose(w[8:, 2], 0.3 - 0.011) and np.allclose(w[:8, 2].max(), 0.3 + 0.131)
     assert poly.radius(0.08) == pytest.approx(float(np.linalg.norm([0.032, 0.105, 0.131])))
+    rng = np.random.default_rng(1)
+    for _ in range(50):  # the cheap bound used for path search is an upper bound
+        custom = EEPolytope(rng.uniform(-0.1, 0.1, (3, 3)), rng.uniform(0.01, 0.2, (2, 3)))
+        w = float(rng.uniform(0, 0.1))
+        assert custom.radius_bound(w) >= custom.radius(w) - 1e-15
 
 
 def test_polytope_from_spec_defaults_and_overrides() -> None:

@@ -49,7 +49,7 @@ class Tolerances:
     force says nothing about a gap — a stalled control loop shows in the robot state.
     """
 
-    state_s: float = 0.05
+    state_s: float = 0.1
     command_s: float | None = None
     objects_s: float = 0.25
     camera_s: float = 0.25
@@ -154,12 +154,59 @@ def _parse(
     return np.asarray(times, dtype=np.int64)[order], [rows[i] for i in order]
 
 
-def _state_row(m: Any) -> list[float]:
-    return _pose(m["ee_pose"]) + _floats([m["gripper_width"]], 1) + _floats(m["joint_positions"], N_JOINTS)
+def _numbers(value: Any, n: int) -> list[Any]:
+    if not isinstance(value, list) or len(value) != n:
+        raise ValueError(f"expected {n} numbers")
+    return value
 
 
-def _command_row(m: Any) -> list[float]:
-    return _pose(m["pose"]) + _floats([m["gripper_width"]], 1)
+def _state_row(m: Any) -> list[Any]:
+    p = m["ee_pose"]
+    return [
+        *_numbers(p["position"], 3), *_numbers(p["orientation"], 4), m["gripper_width"],
+        *_numbers(m["joint_positions"], N_JOINTS),
+    ]
+
+
+def _command_row(m: Any) -> list[Any]:
+    p = m["pose"]
+    return [*_numbers(p["position"], 3), *_numbers(p["orientation"], 4), m["gripper_width"]]
+
+
+def _vector_rows(
+    records: list[tuple[int, Any]], row: Callable[[Any], list[Any]], width: int, dropped: Counter, topic: str
+) -> tuple[np.ndarray, np.ndarray]:
+    """Sorted times and (n, width) rows of a pose stream; malformed messages counted in dropped[topic].
+
+    The structure (keys, lengths) is checked per message; numbers, finiteness and the
+    quaternion (columns 3..6) for all rows at once.
+    """
+    times, rows = [], []
+    for t, msg in records:
+        try:
+            r = row(msg)
+        except (KeyError, TypeError, ValueError, IndexError):
+            dropped[topic] += 1
+            continue
+        times.append(int(t))
+        rows.append(r)
+    try:
+        values = np.asarray(rows, dtype=float).reshape(-1, width)
+    except (TypeError, ValueError):  # a non-number somewhere: find it row by row
+        good = [i for i, r in enumerate(rows) if _all_numbers(r)]
+        dropped[topic] += len(rows) - len(good)
+        times = [times[i] for i in good]
+        values = np.asarray([rows[i] for i in good], dtype=float).reshape(-1, width)
+    ok = np.isfinite(values).all(axis=1) & (np.linalg.norm(values[:, 3:7], axis=1) > 1e-9)
+    dropped[topic] += int((~ok).sum())
+    t = np.asarray(times, dtype=np.int64)[ok]
+    values = values[ok]
+    order = np.argsort(t, kind="stable")
+    return t[order], values[order]
+
+
+def _all_numbers(row: list[Any]) -> bool:
+    return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in row)
 
 
 def _objects_row(m: Any) -> dict[str, tuple[list[float], bool]]:
@@ -227,8 +274,8 @@ def episode_frames(
     robot state. Raises EpisodeSkip if a stream the layout needs is missing.
     """
     dropped: Counter[str] = Counter()
-    st_t, st_rows = _parse(episode.topic(ROBOT_STATE), _state_row, dropped, ROBOT_STATE)
-    cmd_t, cmd_rows = _parse(episode.topic(ROBOT_COMMAND), _command_row, dropped, ROBOT_COMMAND)
+    st_t, st = _vector_rows(episode.topic(ROBOT_STATE), _state_row, len(STATE_NAMES), dropped, ROBOT_STATE)
+    cmd_t, cmd = _vector_rows(episode.topic(ROBOT_COMMAND), _command_row, len(ACTION_NAMES), dropped, ROBOT_COMMAND)
     if st_t.size == 0:
         raise EpisodeSkip(_missing(ROBOT_STATE, episode, dropped))
     if cmd_t.size == 0:
@@ -272,7 +319,6 @@ def episode_frames(
     stale: dict[str, np.ndarray] = {}
 
     # Robot state: interpolated (positions, width, joints linearly; orientation by slerp).
-    st = np.asarray(st_rows, dtype=float)
     tol = seconds_to_ns(tolerances.state_s)
     pos = interpolate_vectors(st_t, st[:, 0:3], grid, tol)
     quat = interpolate_quats(st_t, st[:, 3:7], grid, tol)
@@ -281,7 +327,6 @@ def episode_frames(
     stale["state"] = pos.stale
 
     # Action: the command in force (sample and hold); a pause holds it legitimately.
-    cmd = np.asarray(cmd_rows, dtype=float)
     no_limit = np.iinfo(np.int64).max
     held = hold(cmd_t, grid, no_limit if tolerances.command_s is None else seconds_to_ns(tolerances.command_s))
     action = cmd[np.maximum(held.index, 0)].copy()
@@ -309,7 +354,6 @@ def episode_frames(
         image_index[cam.name] = np.maximum(h.index, 0)
         stale[f"camera/{cam.name}"] = h.stale
 
-    assert state.shape[1] == len(STATE_NAMES) and action.shape[1] == len(ACTION_NAMES)
     return EpisodeFrames(
         times_ns=grid,
         state=state.astype(np.float32),

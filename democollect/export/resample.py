@@ -7,7 +7,8 @@ values as float arrays with one row per sample. Three rules:
   in force, the camera frame last received;
 - interpolation (`interpolate_vectors`, `interpolate_quats`): between the two samples
   bracketing the frame time when both are within the tolerance of it (positions and
-  other vectors linearly, orientations by slerp), otherwise the nearest sample;
+  other vectors linearly, orientations by geometry.slerp, vectorised), otherwise the
+  nearest sample;
 - staleness: a frame whose sample(s) lie further from it than the tolerance is flagged
   `stale` (the value is still filled in, with the nearest sample, so arrays stay whole).
 """
@@ -18,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from democollect.geometry import normalize_quat, slerp
+from democollect.geometry import normalize_quat
 
 NS_PER_S = 1_000_000_000
 
@@ -168,15 +169,43 @@ def interpolate_quats(times: np.ndarray, quats: np.ndarray, grid: np.ndarray, to
     br = brackets(times, grid, tolerance_ns)
     if quats.shape[0] == 0:
         return Sampled(np.tile([0.0, 0.0, 0.0, 1.0], (len(grid), 1)), br.age_ns, br.stale)
-    out = np.empty((len(grid), 4))
-    for k, (i0, i1, w) in enumerate(zip(br.i0, br.i1, br.w)):
-        if i0 == i1 or w == 0.0:
-            out[k] = quats[i0] / np.linalg.norm(quats[i0])
-        else:
-            out[k] = slerp(quats[i0], quats[i1], float(w))
+    same = (br.i0 == br.i1) | (br.w == 0.0)
+    out = quats[br.i0] / np.linalg.norm(quats[br.i0], axis=1, keepdims=True)
+    mixed = ~same
+    if mixed.any():
+        out[mixed] = slerp_rows(quats[br.i0[mixed]], quats[br.i1[mixed]], br.w[mixed])
     # Start in the hemisphere of the sample the first frame came from.
     reference = quats[br.i0[0]] if len(grid) else None
     return Sampled(continuous_quats(out, reference), br.age_ns, br.stale)
+
+
+def slerp_rows(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """`geometry.slerp` row by row, vectorised: (n, 4), (n, 4), (n,) -> (n, 4).
+
+    The same definition — shortest path, the normalised linear blend when the two are
+    within ~1.8 deg (dot > 0.9995), results normalised with w >= 0 — without a Python
+    call per frame (tests/test_resample.py checks it against geometry.slerp).
+    """
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    t = np.asarray(t, dtype=float).reshape(-1, 1)
+    a = _canonical_rows(a)
+    b = _canonical_rows(b)
+    d = np.sum(a * b, axis=1, keepdims=True)
+    b = np.where(d < 0, -b, b)
+    d = np.abs(d)
+    near = d > 0.9995
+    theta = np.arccos(np.clip(d, -1.0, 1.0))
+    sin = np.where(near, 1.0, np.sin(theta))
+    wa = np.where(near, 1.0 - t, np.sin((1.0 - t) * theta) / sin)
+    wb = np.where(near, t, np.sin(t * theta) / sin)
+    return _canonical_rows(wa * a + wb * b)
+
+
+def _canonical_rows(q: np.ndarray) -> np.ndarray:
+    """normalize_quat per row: unit length, w >= 0."""
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    return np.where(q[:, 3:4] < 0, -q, q)
 
 
 def continuous_quats(quats: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray:

@@ -65,6 +65,7 @@ _CREATE_FIXED = struct.Struct("<7f")  # size xyz, colour RGBA
 _UPDATE_FLOATS = 13  # position 3, orientation 4, velocity 3, angular velocity 3
 
 _FLAG_FINGERS = 0x01
+_FLAG_NO_GOAL = 0x02  # the frame carries no goal (hello before the hand is known, tracking lost)
 _FLAG_PAUSED = 0x01
 _NO_BENDS = (0.0,) * 5
 _ZEROS6 = np.zeros(6)
@@ -259,6 +260,8 @@ def encode_headset_frame(m: HeadsetFrame) -> bytes:
     else:
         bends = np.asarray(m.finger_bends, dtype=float).reshape(5).tolist()
         flags = _FLAG_FINGERS
+    if not m.goal_valid:
+        flags |= _FLAG_NO_GOAL
     try:
         out = bytearray(
             _HF_FIXED.pack(*w[0], m.gripper_width, *w[1], b.levels, *b.presses, flags, m.station_seq_ack, *bends)
@@ -297,6 +300,7 @@ def decode_headset_frame(payload: bytes) -> HeadsetFrame:
         known_keys=r.keys(),
         unknown_keys=r.keys(),
         station_seq_ack=v[22],
+        goal_valid=not flags & _FLAG_NO_GOAL,
     )
     r.done()
     return frame

@@ -177,6 +177,7 @@ class HeadsetFrame:
     known_keys: list[str] = field(default_factory=list)
     unknown_keys: list[str] = field(default_factory=list)
     station_seq_ack: int = 0  # seq of the latest StationUpdate the headset applied (0: none yet)
+    goal_valid: bool = True  # False: no goal in this frame (hello before the hand is known, tracking lost)
     session_id: int = 0
     seq: int = 0
     sent_ns: int = 0
@@ -188,6 +189,7 @@ class HeadsetFrame:
             "seq": self.seq,
             "sent_ns": self.sent_ns,
             "station_seq_ack": self.station_seq_ack,
+            "goal_valid": bool(self.goal_valid),
             "goal_pose": pose_to_dict(self.goal_pose),
             "gripper_width": float(self.gripper_width),
             "controller_pose": pose_to_dict(self.controller_pose),
@@ -210,6 +212,7 @@ class HeadsetFrame:
             known_keys=list(d.get("known_keys", [])),
             unknown_keys=list(d.get("unknown_keys", [])),
             station_seq_ack=int(d.get("station_seq_ack", 0)),
+            goal_valid=bool(d.get("goal_valid", True)),
             session_id=int(d.get("session_id", 0)),
             seq=int(d.get("seq", 0)),
             sent_ns=int(d.get("sent_ns", 0)),

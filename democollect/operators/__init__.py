@@ -9,10 +9,12 @@ from collections.abc import Callable
 
 from democollect.operators.base import Operator, OperatorAction, OperatorObservation
 from democollect.operators.scripted import ScriptedOperator
+from democollect.operators.wander import WanderOperator
 from democollect.recipes import Recipe
 
 OPERATORS: dict[str, Callable[[Recipe, int], Operator]] = {
     "scripted": ScriptedOperator,
+    "wander": WanderOperator,  # steady plausible goals, no task: benchmarks and link tests
 }
 
 

@@ -24,9 +24,9 @@ from democollect.geometry import Pose
 from democollect.operators.base import OperatorAction, OperatorObservation
 from democollect.operators.motion import Segment, SmoothNoise, grasp_yaw, move_duration, top_down, wrap_quarter, yaw_of
 from democollect.recipes import NearCondition, OnTopCondition, Recipe
+from democollect.safety.ee_polytope import EEPolytope
 from democollect.success import half_height
 
-DEFAULT_FINGER_REACH = 0.02  # m the fingertips may reach below the EE point (when the recipe has no finger_vertices)
 WALL_MARGIN = 0.01  # m kept inside every workspace wall
 HOVER = 0.06  # m between a block's top and the EE before descending
 RETREAT = 0.08  # m the hand rises after releasing
@@ -109,13 +109,10 @@ class ScriptedOperator:
     def __init__(self, recipe: Recipe, seed: int) -> None:
         self.recipe = recipe
         self.tasks = plan_tasks(recipe)
-        ws = recipe.workspace
-        self._ee_vertices = np.asarray(ws.ee_vertices, dtype=float) if ws.ee_vertices else np.zeros((0, 3))
-        if ws.finger_vertices:
-            self._finger_vertices = np.asarray(ws.finger_vertices, dtype=float)
-        else:
-            self._finger_vertices = np.array([[0.0, 0.0, DEFAULT_FINGER_REACH]])
-        self.finger_reach = float(max(self._finger_vertices[:, 2].max(), 0.0))
+        # the hand as the safety layer sees it (the recipe's polytope, or the Panda's)
+        self.polytope = EEPolytope.from_spec(recipe.workspace)
+        fingers = self.polytope.fingers if len(self.polytope.fingers) else self.polytope.hand
+        self.finger_reach = float(max(fingers[:, 2].max(), 0.0))  # how far the fingertips reach below the EE point
         self.open_width = float(recipe.robot.gripper_max_width)
         self.seed = seed
         self.reset(seed)
@@ -146,6 +143,7 @@ class ScriptedOperator:
         self._width_ref = (0.0, 0.0)
         self._offset = np.zeros(3)  # held block centre minus EE point, world frame
         self._lift_start_z = 0.0
+        self._seen_width = 0.0
 
     @property
     def done(self) -> bool:
@@ -155,6 +153,7 @@ class ScriptedOperator:
     def act(self, obs: OperatorObservation) -> OperatorAction:
         """The goal pose and gripper width for this instant."""
         t = float(obs.t)
+        self._seen_width = float(obs.gripper_width)
         for key, pose in obs.objects.items():
             self._seen[key] = pose
         if self._nominal is None:
@@ -352,35 +351,57 @@ class ScriptedOperator:
         return Pose(pose.position + self._noise_scale * self._noise.at(t), pose.orientation)
 
     def _clamp(self, pose: Pose, width: float) -> Pose:
-        """Shift the goal so the hand's points stay WALL_MARGIN inside the workspace box."""
-        box = self.recipe.workspace.box
-        if box is None:
-            return pose
-        fingers = np.vstack([self._finger_vertices + [0.0, s * width / 2, 0.0] for s in (-1.0, 1.0)])
-        pts = pose.transform_points(np.vstack([np.zeros((1, 3)), self._ee_vertices, fingers]))
-        lo = np.asarray(box.min) + WALL_MARGIN
-        hi = np.asarray(box.max) - WALL_MARGIN
-        low, high = pts.min(axis=0), pts.max(axis=0)
-        shift = np.maximum(lo - low, 0.0) - np.maximum(high - hi, 0.0)
-        # a hand wider than the box on some axis cannot fit: centre it there
-        wide = (high - low) > (hi - lo)
-        shift[wide] = ((lo + hi) / 2 - (low + high) / 2)[wide]
-        return Pose(pose.position + shift, pose.orientation)
+        """Shift the goal so every point of the hand stays WALL_MARGIN inside the workspace walls."""
+        return Pose(pose.position + self._wall_shift(pose, width), pose.orientation)
+
+    def _wall_shift(self, pose: Pose, width: float) -> np.ndarray:
+        """The smallest translation (near enough) that brings the hand's points inside the walls."""
+        ws = self.recipe.workspace
+        pts = self.polytope.vertices_world(pose, max(width, self._seen_width))
+        shift = np.zeros(3)
+        if ws.box is not None:
+            lo = np.asarray(ws.box.min) + WALL_MARGIN
+            hi = np.asarray(ws.box.max) - WALL_MARGIN
+            low, high = pts.min(axis=0), pts.max(axis=0)
+            shift = np.maximum(lo - low, 0.0) - np.maximum(high - hi, 0.0)
+            wide = (high - low) > (hi - lo)  # a hand wider than the box cannot fit: centre it
+            shift[wide] = ((lo + hi) / 2 - (low + high) / 2)[wide]
+        for _ in range(3):  # half-spaces: push back along each violated normal, a few rounds
+            for h in ws.half_spaces:
+                n = np.asarray(h.normal, dtype=float)
+                over = float(np.max((pts + shift) @ n)) - (h.offset - WALL_MARGIN * np.linalg.norm(n))
+                if over > 0:
+                    shift -= over * n / float(n @ n)
+        return shift
 
     # --- geometry of the task -------------------------------------------------------
     def _size(self, key: str) -> np.ndarray:
         return np.asarray(self.recipe.object(key).size, dtype=float)
 
-    def _hand_yaw(self, obs: OperatorObservation) -> float:
+    def _hand_yaw(self) -> float:
         return yaw_of(self._nominal.orientation)
 
+    def _grasp_yaw(self, block: Pose) -> float:
+        """Hand yaw square to the block's faces: the quarter turn closest to the hand's own yaw
+        among those that keep the open hand inside the walls above the block (else the one
+        needing the least shift)."""
+        current = self._hand_yaw()
+        first = grasp_yaw(yaw_of(block.orientation), current)
+        options = sorted((first + k * math.pi / 2 for k in (-2, -1, 0, 1, 2)), key=lambda y: abs(y - current))[:4]
+        above = block.position + [0.0, 0.0, half_height(self._size(self.task.obj), block) + HOVER]
+        need = [float(np.linalg.norm(self._wall_shift(Pose(above, top_down(y)), self.open_width))) for y in options]
+        for yaw, shift in zip(options, need):
+            if shift <= 1e-6:
+                return yaw
+        return options[int(np.argmin(need))]
+
     def _pregrasp(self, block: Pose, obs: OperatorObservation) -> Pose:
-        yaw = grasp_yaw(yaw_of(block.orientation), self._hand_yaw(obs))
+        yaw = self._grasp_yaw(block)
         z = block.position[2] + half_height(self._size(self.task.obj), block) + HOVER
         return Pose([block.position[0], block.position[1], z], top_down(yaw))
 
     def _grasp_pose(self, block: Pose, obs: OperatorObservation) -> Pose:
-        yaw = grasp_yaw(yaw_of(block.orientation), self._hand_yaw(obs))
+        yaw = self._grasp_yaw(block)
         # EE at the block's centre height, but the fingertips a margin above the table
         floor = self.recipe.table_height + self.finger_reach + WALL_MARGIN
         return Pose([block.position[0], block.position[1], max(block.position[2], floor)], top_down(yaw))

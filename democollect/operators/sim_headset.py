@@ -114,17 +114,28 @@ class SimulatedHeadset:
                 tick += period
                 # Jitter moves each send around its slot without drifting the mean rate.
                 target = tick + self._rng.uniform(-self.jitter, self.jitter) * period
-                delay = target - time.monotonic()
-                if delay > 0:
-                    self._stop.wait(delay) if delay > 0.002 else time.sleep(delay)
-                elif delay < -0.5:  # a long stall: resynchronise rather than burst
+                if target - time.monotonic() < -0.5:  # a long stall: resynchronise rather than burst
                     tick = time.monotonic()
+                self._receive_until(target)
         finally:
             self.report()
             self.endpoint.close()
         return self._report
 
     # --- internals -----------------------------------------------------------------------
+
+    def _receive_until(self, deadline: float) -> None:
+        """Take station updates as they arrive (so round trips are timed on arrival) until deadline."""
+        import select
+
+        fd = self.endpoint.fileno()
+        while not self._stop.is_set():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return
+            readable, _, _ = select.select([fd], [], [], remaining)
+            if readable:
+                self._receive()
 
     def _wait_for_answer(self, timeout_s: float) -> None:
         import select
@@ -165,8 +176,9 @@ class SimulatedHeadset:
 
     def _send_frame(self, now: float) -> None:
         last = self._last
+        goal_valid = last is not None
         if last is None:
-            goal, width = Pose(), 0.0  # nothing known yet: the station refuses a far goal
+            goal, width = Pose(), 0.0  # a hello: the hand is not known yet, so no goal
         elif last.episode.state == EpisodeState.RECORDING and not self._done_pressed:
             obs = OperatorObservation(
                 t=now - self._episode_t0,
@@ -190,9 +202,10 @@ class SimulatedHeadset:
             known_keys=self.scene.known_keys,
             unknown_keys=self.scene.unknown_keys,
             station_seq_ack=last.seq if last is not None else 0,
+            goal_valid=goal_valid,
         )
         sent_ns = time.monotonic_ns()
-        if self.endpoint.send(frame):
+        if self.endpoint.send(frame) and goal_valid:
             rep = self._report
             rep.goals_sent += 1
             rep.send_times_ns.append(sent_ns)

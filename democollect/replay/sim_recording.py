@@ -15,9 +15,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from democollect import __version__, streams
 from democollect.episodes import channels as ch
 from democollect.episodes.recorder import Recorder, RecordingSummary
+from democollect.geometry import Pose
 from democollect.link.messages import HeadsetFrame
 from democollect.operators.base import OperatorObservation
 from democollect.operators.scripted import ScriptedOperator
@@ -28,7 +31,8 @@ from democollect.vision.base import ObjectState
 T0_NS = 1_700_000_000_000_000_000  # a realistic wall-clock epoch (ns)
 FRAME_PHASE = 0.4  # headset frames arrive this fraction of a control period after a tick
 DONE_HOLD_S = 0.5
-PRE_ROLL_STEPS = 60  # at most 3 s of pre-roll  # recording goes on this long after the operator is done
+PRE_ROLL_STEPS = 60  # at most 3 s of pre-roll
+PRE_ROLL_MARGIN = 0.12  # m inside the workspace box where the pre-roll leaves the hand  # recording goes on this long after the operator is done
 
 
 @dataclass(frozen=True)
@@ -74,11 +78,17 @@ def _pre_roll(cell, operator: ScriptedOperator) -> None:
     The recipe's home pose may lie outside the workspace walls (stack_blocks: x = 0.31 m,
     walls from 0.35 m); the safety filter then refuses the operator's first goal, clamped
     inside the walls, as a jump. The station has no such step yet; here the arm is driven
-    there (not teleported) and the clock restarts.
+    (not teleported) to that goal moved well inside the walls in x and y, and the clock
+    restarts.
     """
     arm, grip = cell.robot.arm, cell.robot.gripper
     scene = {**cell.object_poses(), **cell.target_poses()}
     goal = operator.act(OperatorObservation(0.0, arm.get_pose(), grip.get_gripper_width(), scene)).goal
+    box = cell.recipe.workspace.box
+    if box is not None:  # well inside in x and y, so the hand's whole polytope is inside too
+        lo, hi = np.asarray(box.min) + PRE_ROLL_MARGIN, np.asarray(box.max) - PRE_ROLL_MARGIN
+        xy = np.clip(goal.position[:2], lo[:2], np.maximum(lo[:2], hi[:2]))
+        goal = Pose([xy[0], xy[1], goal.position[2]], goal.orientation)
     arm.go_to_pose(goal)
     for _ in range(PRE_ROLL_STEPS):
         cell.robot.advance(0.05)

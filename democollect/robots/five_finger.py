@@ -320,10 +320,10 @@ class HandSettings:
             if kind is float and isinstance(v, int) and not isinstance(v, bool):
                 v = float(v)
             if not isinstance(v, kind) or isinstance(v, bool):
-                raise ValueError(f"robot.settings.{key} must be a {kind.__name__}, got {v!r}")
+                raise ValueError(f"robot.settings.{key} must be of type {kind.__name__}, got {v!r}")
             return v
 
-        return cls(
+        s = cls(
             port=get("hand_port", str, cls.port),
             baudrate=get("hand_baudrate", int, cls.baudrate),
             slave_id=get("hand_slave_id", int, cls.slave_id),
@@ -332,6 +332,9 @@ class HandSettings:
             force=get("hand_force", int, None),
             thumb_rotation=get("hand_thumb_rotation", float, cls.thumb_rotation),
         )
+        if s.baudrate <= 0 or not (math.isfinite(s.timeout_s) and s.timeout_s > 0):
+            raise ValueError("robot.settings.hand_baudrate and hand_timeout_s must be > 0")
+        return s
 
 
 HAND_SETTING_KEYS = frozenset(

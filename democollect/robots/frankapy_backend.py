@@ -91,7 +91,7 @@ class FrankaPySettings:
             if kind is float and isinstance(v, int) and not isinstance(v, bool):
                 v = float(v)
             if type(v) is not kind:
-                raise ValueError(f"robot.settings.{key} must be a {kind.__name__}, got {v!r}")
+                raise ValueError(f"robot.settings.{key} must be of type {kind.__name__}, got {v!r}")
             if kind is float and not math.isfinite(v):
                 raise ValueError(f"robot.settings.{key} must be finite, got {v}")
             values[key] = v

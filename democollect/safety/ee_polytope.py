@@ -19,6 +19,8 @@ hand for either TCP offset (0.1034 or 0.105).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from democollect.geometry import Pose
@@ -58,6 +60,8 @@ class EEPolytope:
         self._spread[:, 1] = 0.5 * np.sign(self.fingers[:, 1])
         self._local0 = np.concatenate([self.hand, self.fingers])
         self._spread_all = np.concatenate([np.zeros_like(self.hand), self._spread])
+        self._hand_r = float(np.linalg.norm(self.hand, axis=1).max()) if len(self.hand) else 0.0
+        self._finger_r = float(np.linalg.norm(self.fingers, axis=1).max()) if len(self.fingers) else -math.inf
 
     @classmethod
     def panda(cls) -> "EEPolytope":
@@ -92,3 +96,7 @@ class EEPolytope:
     def radius(self, max_width: float) -> float:
         """Largest distance of a point from the EE origin for widths up to `max_width` (m)."""
         return float(np.max(np.linalg.norm(self.local_vertices(max(0.0, max_width)), axis=1)))
+
+    def radius_bound(self, width: float) -> float:
+        """A cheap upper bound of `radius(width)`: a finger point is at most width/2 further out."""
+        return max(self._hand_r, self._finger_r + 0.5 * max(0.0, width))

@@ -10,8 +10,9 @@ drives the backend to `command`. Guarantees (tested in tests/test_safety_propert
 * between two commands the EE origin moves at most max_linear_speed * elapsed, the hand
   turns at most max_angular_speed * elapsed and the width changes at most
   max_gripper_speed * elapsed;
-* a goal that jumps, a lost link, a pause, or a reset holds the robot where it is; it moves
-  again only on a goal that starts near the held command (re-engagement).
+* a goal that jumps (from the previous goal, or far from the command), a lost link, a pause,
+  or a reset holds the robot where it is; it moves again only on a goal that starts near the
+  held command (re-engagement).
 
 States: 'engaged' (following goals), 'waiting_reengage' (holding until a goal arrives within
 reengage_distance / reengage angle of the command), 'link_lost' (holding; no goal for
@@ -237,16 +238,20 @@ class SafetyFilter:
                 reason = f"goal {d * 1000:.0f} mm / {math.degrees(a):.0f} deg from the held pose; {self._reengage_hint()}"
         else:
             jump, d, a = self.jumps.jump(g, self._prev_goal)
-            if jump:
+            far, d_cmd = self.jumps.too_far(g, self._require())
+            if jump or far:
                 self._advance(now_s)
                 self._hold()
                 self._state = "waiting_reengage"
                 outcome = "rejected_jump"
-                reason = (
+                limit = f"{self.jumps.jump_threshold * 1000:.0f} mm"
+                why = (
                     f"goal jumped {d * 1000:.0f} mm / {math.degrees(a):.0f} deg from the previous goal"
-                    f" (limits {self.jumps.jump_threshold * 1000:.0f} mm / {math.degrees(self.jumps.jump_angle):.0f} deg);"
-                    f" holding; {self._reengage_hint()}"
+                    f" (limits {limit} / {math.degrees(self.jumps.jump_angle):.0f} deg)"
+                    if jump
+                    else f"goal is {d_cmd * 1000:.0f} mm from the command (limit {limit})"
                 )
+                reason = f"{why}; holding; {self._reengage_hint()}"
             else:
                 outcome, reason, chk = self._apply_walls(g)
         self._prev_goal = g

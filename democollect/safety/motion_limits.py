@@ -7,10 +7,12 @@ the path, so they arrive together on a straight line and a great-circle arc; the
 moves on its own. dt is capped at `max_step_dt`, so a stalled loop never produces one
 big step.
 
-Jumps: a goal that moved farther than `jump_threshold` (or turned more than `jump_angle`)
-from the previous goal in the operator's stream is a discontinuity (tracking glitch,
-teleport); it is not followed. A held robot re-engages on a goal within
-`reengage_distance` and `reengage_angle` of the held command.
+Jumps: a goal is not followed when it moved farther than `jump_threshold` (or turned more
+than `jump_angle`) from the previous goal in the operator's stream - a discontinuity such
+as a tracking glitch - or when it is farther than `jump_threshold` from the command itself
+(the operator's hand got far from the robot: pushed far through a wall, or outran the speed
+limit). A held robot re-engages on a goal within `reengage_distance` and `reengage_angle`
+of the held command.
 """
 
 from __future__ import annotations
@@ -104,6 +106,11 @@ class JumpRule:
         d = distance(previous, goal)
         a = rotation_angle(previous.q, goal.q)
         return (d > self.jump_threshold or a > self.jump_angle), d, a
+
+    def too_far(self, goal: Config, command: Config) -> tuple[bool, float]:
+        """(farther than jump_threshold from the command, distance m): the robot would have to race to it."""
+        d = distance(command, goal)
+        return d > self.jump_threshold, d
 
     def near(self, goal: Config, held: Config) -> tuple[bool, float, float]:
         """(close enough to re-engage, distance m, angle rad) of goal from the held command."""

@@ -15,6 +15,7 @@ crosses a wall.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -22,7 +23,7 @@ import numpy as np
 
 from democollect.geometry import Pose
 from democollect.safety.ee_polytope import EEPolytope
-from democollect.safety.path import Config, interpolate, quat_matrix, quats_to_matrices, rotation_angle
+from democollect.safety.path import Config, distance, interpolate, quat_matrix, quats_to_matrices, rotation_angle
 from democollect.safety.workspace import Workspace
 
 SAMPLES = 16
@@ -131,8 +132,8 @@ class WallGuard:
 
     def travel_per_fraction(self, a: Config, b: Config) -> float:
         """Upper bound (m) on how far any polytope point moves along the whole path a -> b."""
-        r = self.polytope.radius(max(a.w, b.w))
-        return float(np.linalg.norm(b.p - a.p) + r * rotation_angle(a.q, b.q) + 0.5 * abs(b.w - a.w))
+        r = self.polytope.radius_bound(max(a.w, b.w))
+        return distance(a, b) + r * rotation_angle(a.q, b.q) + 0.5 * abs(b.w - a.w)
 
     def furthest(self, a: Config, b: Config, allowed: Predicate, tol: float = DEFAULT_TOL) -> PathResult:
         """Furthest point of the path a -> b before the first sample that is not `allowed`.
@@ -219,7 +220,7 @@ class WallGuard:
             n = self.workspace.normals[sorted(walls)] if walls else np.zeros((0, 3))
             active = n[n @ r > 0.0] if n.size else n
             r = _project_out(r, active)
-            if float(np.linalg.norm(r)) < tol:
+            if math.sqrt(float(r @ r)) < tol:
                 break
             end = Config(current.config.p + r, current.config.q, current.config.w)
             step = self.furthest(current.config, end, self.safe_predicate, tol)

@@ -1,0 +1,111 @@
+"""A scripted headset client driving a real station over loopback UDP, in one thread.
+
+Tests use it to send exactly the frames they mean (goals, silences, presses) and to see
+what a headset sees, while the station's loop is stepped in between.
+"""
+
+from __future__ import annotations
+
+import time
+from contextlib import contextmanager
+from typing import Callable, Iterator
+
+import numpy as np
+
+from democollect.geometry import Pose
+from democollect.link.endpoint import HeadsetEndpoint
+from democollect.link.messages import Buttons, HeadsetFrame, StationUpdate
+from democollect.link.scene_sync import HeadsetScene
+from democollect.recipes import Recipe, load_recipe
+from democollect.session import open_station
+from democollect.teleop import TeleopStation
+
+GoalFn = Callable[[float, StationUpdate | None], tuple[Pose, float] | None]
+
+
+class Driver:
+    """Sends frames to a station at a rate and steps the station between them."""
+
+    def __init__(self, station: TeleopStation) -> None:
+        self.station = station
+        self.client = HeadsetEndpoint(("127.0.0.1", station.endpoint.address[1]), host="127.0.0.1", port=0)
+        self.scene = HeadsetScene()
+        self.last: StationUpdate | None = None
+        self.updates = 0
+        self.buttons = Buttons()
+        self.sent_seqs: list[int] = []
+
+    def send(self, goal: Pose | None, width: float = 0.04) -> None:
+        """One frame; goal None sends a no-goal (hello) frame."""
+        frame = HeadsetFrame(
+            goal_pose=goal if goal is not None else Pose(),
+            gripper_width=width,
+            controller_pose=goal if goal is not None else Pose(),
+            buttons=self.buttons,
+            known_keys=self.scene.known_keys,
+            unknown_keys=self.scene.unknown_keys,
+            goal_valid=goal is not None,
+        )
+        if self.client.send(frame) and goal is not None:
+            self.sent_seqs.append(frame.seq)
+
+    def press(self, name: str) -> None:
+        """Press a button (it travels with the next frame)."""
+        self.buttons = self.buttons.press(name)
+
+    def receive(self) -> None:
+        """Apply every station update that has arrived."""
+        for u in self.client.poll():
+            self.scene.apply(u)
+            self.last = u
+            self.updates += 1
+
+    def run(self, seconds: float, goal_fn: GoalFn | None = None, rate_hz: float = 90.0) -> None:
+        """For `seconds`: send goal_fn's goal at rate_hz (None: stay silent), step the station."""
+        start = time.monotonic()
+        end = start + seconds
+        next_send = start
+        while True:
+            now = time.monotonic()
+            if now >= end:
+                break
+            if goal_fn is not None and now >= next_send:
+                g = goal_fn(now - start, self.last)
+                if g is not None:
+                    self.send(*g)
+                next_send += 1.0 / rate_hz
+            self.station.step(min(next_send, end) if goal_fn is not None else end)
+            self.receive()
+
+    def hand(self) -> Pose:
+        """The hand pose the station reports (what the headset shows)."""
+        assert self.last is not None, "no station update yet"
+        return self.last.hand_pose
+
+    def close(self) -> None:
+        self.client.close()
+
+
+@contextmanager
+def station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> Iterator[tuple[TeleopStation, Driver]]:
+    """A sim station on loopback and a driver talking to it."""
+    recipe = load_recipe(task) if isinstance(task, str) else task
+    with open_station(recipe, seed=seed, host="127.0.0.1", port=0) as station:
+        driver = Driver(station)
+        try:
+            yield station, driver
+        finally:
+            driver.close()
+
+
+def engage(driver: Driver, seconds: float = 0.4) -> Pose:
+    """Say hello, then hold the goal at the hand until the station follows; the hand pose."""
+    driver.send(None)
+    driver.run(0.15, lambda t, last: None if last is None else (last.hand_pose, last.gripper_width))
+    driver.run(seconds, lambda t, last: (last.hand_pose, last.gripper_width) if last else None)
+    return driver.hand()
+
+
+def offset(pose: Pose, dx: float = 0.0, dy: float = 0.0, dz: float = 0.0) -> Pose:
+    """The pose moved by (dx, dy, dz) in the world."""
+    return Pose(pose.position + np.array([dx, dy, dz]), pose.orientation)
