@@ -227,7 +227,7 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
 @click.option("--in", "inputs", required=True, multiple=True, type=click.Path(exists=True, path_type=Path),
               help="a recordings directory or MCAP files (repeatable)")
 @click.option("--out", "out", required=True, type=click.Path(path_type=Path), help="dataset directory")
-@click.option("--repo-id", default=None, help="dataset repo id (default local/<task>)")
+@click.option("--repo-id", default=None, help="dataset repo id (default democollect/<name of OUT>)")
 @click.option("--fps", default=None, type=float, help="frame rate (default the recipe's record_fps)")
 @click.option("--only", type=click.Choice(["success", "all"]), default="success", show_default=True)
 @click.option("--keep-gappy", is_flag=True, help="keep episodes whose streams have gaps beyond the tolerance")
@@ -249,16 +249,21 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
                 task_id = bar.add_task("exporting", total=None)
                 summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
                                          keep_gappy=keep_gappy,
-                                         progress=lambda done, total, *_: bar.update(task_id, completed=done, total=total))
+                                         progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
         else:
             summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite, keep_gappy=keep_gappy)
     except ExportError as err:
         raise click.ClickException(str(err)) from None
-    data = summary.to_dict() if hasattr(summary, "to_dict") else dict(summary)
+    data = summary.to_dict()
     if as_json:
         _echo_json(data)
-    else:
-        _table(f"exported to {out}", [(k, v) for k, v in data.items()])
+        return
+    _table(f"exported to {out}", [
+        ("episodes in", data["episodes_in"]), ("episodes out", data["episodes"]), ("skipped", data["skipped"]),
+        ("frames", data["frames"]), ("size on disk", f"{data['size_bytes'] / 1e6:.1f} MB"), ("time", f"{data['seconds']:.1f} s"),
+    ])
+    for s in data["skipped_reasons"]:
+        click.echo(f"  skipped {s['path']}: {s['reason']}")
 
 
 @main.command("replay")

@@ -193,6 +193,9 @@ class SafetySpec(_Strict):
     max_gripper_speed: Positive = 0.2
     jump_threshold: Positive = 0.15
     reengage_distance: Positive = 0.03
+    jump_angle_deg: Positive = 60.0
+    reengage_angle_deg: Positive = 30.0
+    max_step_dt: Positive = 0.1
     link_timeout: Positive = 0.25
 
 

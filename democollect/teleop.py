@@ -240,8 +240,12 @@ class TeleopStation:
                 continue
             decision = self.safety.on_goal(self.clutch.map(frame.goal_pose, self.safety.command[0]), frame.gripper_width, now, frame.seq)
             self._on_decision(decision, frame.seq, frame.sent_ns, t_ns)
-        self._headset_known, self._headset_unknown = frames[-1].known_keys, frames[-1].unknown_keys
-        self._apply_command(t_ns, frames[-1].seq)
+        latest = frames[-1]
+        self._headset_known, self._headset_unknown = latest.known_keys, latest.unknown_keys
+        self._apply_command(t_ns, latest.seq)
+        hand = getattr(self.rig.backend, "hand", None)
+        if hand is not None and latest.finger_bends is not None and self.accepting_goals and not self.paused:
+            hand.set_finger_bends(latest.finger_bends)
         received = self.endpoint.last_receive_time
         if received is not None:
             self.stats.goal_to_command_ns.append(int((time.monotonic() - received) * 1e9))

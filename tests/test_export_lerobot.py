@@ -336,8 +336,9 @@ def test_unlabelled_episodes_need_only_all(tmp_path) -> None:
     with pytest.raises(ExportError) as err:
         export_lerobot([d], tmp_path / "a", repo_id=REPO)
     assert "label is missing" in err.value.summary.skipped_reasons[0].reason
-    summary = export_lerobot([d], tmp_path / "b", repo_id=REPO, only="all")
+    summary = export_lerobot([d], tmp_path / "b", repo_id=REPO, only="all", fps=None)  # fps from the recipe
     assert summary.episodes == 1 and summary.exported[0].label is None
+    assert summary.fps == load_recipe("stack_blocks").rates.record_fps == _load(tmp_path / "b").fps
 
 
 def test_missing_lerobot_is_a_clear_error(small, tmp_path, monkeypatch) -> None:

@@ -16,7 +16,7 @@ import pytest
 pytest.importorskip("pybullet")
 
 from democollect.episodes.recorder import Recorder  # noqa: E402
-from democollect.episodes.reader import read_episode  # noqa: E402
+from democollect.episodes.reader import iter_messages, read_episode  # noqa: E402
 from democollect.geometry import Pose  # noqa: E402
 from democollect.recipes import load_recipe, recipe_from_yaml  # noqa: E402
 from democollect.replay import ReplayError, replay_dataset, replay_many, replay_mcap, run_plan  # noqa: E402
@@ -97,11 +97,9 @@ def test_results_do_not_depend_on_speed(short_episode):
 
 def _rewrite(src: Path, dst: Path, metadata: dict[str, str]) -> None:
     """Copy a recording with its metadata replaced (every message kept, same log times)."""
-    ep = read_episode(src)
-    events = sorted((t, topic, m) for topic, msgs in ep.messages.items() for t, m in msgs)
     rec = Recorder(dst, metadata, fsync_interval_s=None)
-    for t, topic, m in events:
-        rec.log(topic, m, t)
+    for m in iter_messages(src):  # log-time order, ties in file order
+        rec.log(m.topic, m.message, m.log_time_ns, m.publish_time_ns)
     assert rec.close().complete
 
 

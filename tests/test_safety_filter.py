@@ -240,7 +240,8 @@ def test_decisions_are_plain_json() -> None:
     for d in decisions:
         assert d is not None and d.outcome in OUTCOMES and d.state in STATES
         data = json.loads(json.dumps(d.to_dict(), allow_nan=False))
-        assert set(data) >= {"t_s", "seq", "outcome", "reason", "goal_pose", "command_pose", "violating_vertices", "violated_walls"}
+        keys = {"t_s", "seq", "outcome", "reason", "goal_pose", "command_pose", "violating_vertices", "violated_walls"}
+        assert set(data) >= keys
         assert len(data["command_pose"]) == 7
     assert decisions[0].to_dict()["violated_walls"] == [1]
 

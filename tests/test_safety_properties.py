@@ -50,7 +50,8 @@ class Checker:
     """The recipe's walls and polytope, evaluated without the safety package."""
 
     def __init__(self, spec: WorkspaceSpec) -> None:
-        self.hand = np.array(PANDA_HAND_VERTICES if spec.ee_vertices is None else spec.ee_vertices, float).reshape(-1, 3)
+        hand = PANDA_HAND_VERTICES if spec.ee_vertices is None else spec.ee_vertices
+        self.hand = np.array(hand, float).reshape(-1, 3)
         fingers = PANDA_FINGER_VERTICES if spec.finger_vertices is None else spec.finger_vertices
         self.fingers = np.array(fingers, float).reshape(-1, 3)
         self.lo = np.array(spec.box.min) if spec.box else None
@@ -185,7 +186,10 @@ def run_operator(seed: int, mode: str, steps: int) -> tuple[SafetyFilter, Checke
                 gp = gp + 0.3 * (attractor - gp) * rng.random() + rng.normal(0, scale, 3)
                 angle = pick(rng, [0.02, 0.3, 1.0, 3.0], [0.4, 0.35, 0.2, 0.05]) * rng.random()
                 gq = qmul(gq, axis_angle(rng, angle))
-                gw = float(np.clip(gw + rng.normal(0, 0.02), -0.02, 0.12)) if rng.random() < 0.9 else float(rng.uniform(-0.02, 0.12))
+                if rng.random() < 0.9:  # widths beyond 0..max are sent too: they must be clipped
+                    gw = float(np.clip(gw + rng.normal(0, 0.02), -0.02, 0.12))
+                else:
+                    gw = float(rng.uniform(-0.02, 0.12))
             if rng.random() < 0.02:
                 f.on_goal(Pose([math.nan, 0.0, 0.0]), gw, t, i)
             else:
@@ -235,7 +239,9 @@ def test_a_rotation_alone_that_swings_a_point_through_a_wall_is_caught(seed: int
     q1 = qmul(q0, axis_angle(rng, rng.uniform(0.05, 0.95) * f.jumps.jump_angle))
     wall = int(rng.integers(0, 6))  # one of the box walls
     axis, sign = wall // 2, (-1.0 if wall % 2 == 0 else 1.0)
-    reach = [float((checker.points(np.zeros((1, 3)), q[None], np.array([width]))[0][:, axis] * sign).max()) for q in (q0, q1)]
+    reach = [  # how far the polytope reaches towards that wall from the EE origin, before and after the turn
+        float((checker.points(np.zeros((1, 3)), q[None], np.array([width]))[0][:, axis] * sign).max()) for q in (q0, q1)
+    ]
     if reach[1] < reach[0]:  # make the turn the one that reaches further towards the wall
         q0, q1, reach = q1, q0, reach[::-1]
     if reach[1] - reach[0] < 1e-3:
@@ -316,7 +322,8 @@ def test_rate_limited_approach_keeps_the_limits_and_arrives(seed: int, mode: str
     # the goal and the whole way to it are safe; the goal is at most `budget` seconds away
     budget = float(rng.uniform(0.02, 0.3))
     offset = rng.uniform(-1, 1, 3)
-    offset *= rng.random() * min(0.0055, safety.jump_threshold / 2, safety.max_linear_speed * budget) / np.abs(offset).max()
+    reach = min(0.0055, safety.jump_threshold / 2, safety.max_linear_speed * budget)
+    offset *= rng.random() * reach / np.abs(offset).max()
     angle = float(rng.random() * min(0.9 * f.jumps.jump_angle, math.radians(safety.max_angular_speed_deg) * budget))
     goal = Pose(centre + offset, qmul(q0, axis_angle(rng, angle)))
     w0 = float(rng.uniform(-0.01, GRIPPER_MAX + 0.01))

@@ -98,7 +98,8 @@ def test_polytope_from_spec_defaults_and_overrides() -> None:
 
 
 def _obj_vertices(path: Path) -> np.ndarray:
-    return np.array([[float(x) for x in line.split()[1:4]] for line in path.read_text().splitlines() if line.startswith("v ")])
+    lines = [line for line in path.read_text().splitlines() if line.startswith("v ")]
+    return np.array([[float(x) for x in line.split()[1:4]] for line in lines])
 
 
 @pytest.mark.parametrize("tcp_offset", [0.1034, 0.105])

@@ -147,3 +147,15 @@ def test_the_sim_prints_nothing_to_stdout(recipe, capfd):
     wc.close()
     wc.close()  # twice is fine
     assert capfd.readouterr().out == ""
+
+
+def test_bench_sim_reports_its_figures():
+    from democollect.bench.sim_bench import bench_sim
+
+    result = bench_sim("pick_place", seconds=1.0)
+    assert result["steps"] >= 240  # 1 s of physics at 240 Hz, at least
+    assert result["steps_per_s"] > 0
+    assert result["realtime_factor"] == pytest.approx(result["steps_per_s"] / 240.0, rel=1e-2)
+    assert {"loop_realtime_factor", "wall_realtime_factor", "ik_hz"} <= set(result)
+    with pytest.raises(ValueError):
+        bench_sim("pick_place", seconds=0)

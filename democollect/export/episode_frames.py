@@ -43,7 +43,8 @@ class EpisodeSkip(Exception):
 class Tolerances:
     """How far (s) from a frame time a stream's sample may lie before the frame is stale.
 
-    camera_s is raised to two frame periods of the recipe's camera fps when that is longer.
+    camera_s is raised to four frame periods of the recipe's camera fps when that is longer
+    (a sim camera renders in its own process and may skip a frame or two on a busy machine).
     command_s is None by default: the station logs a command only when it changes (and
     holds it while the operator pauses or the link is lost), so the age of the command in
     force says nothing about a gap — a stalled control loop shows in the robot state.
@@ -52,7 +53,7 @@ class Tolerances:
     state_s: float = 0.1
     command_s: float | None = None
     objects_s: float = 0.25
-    camera_s: float = 0.25
+    camera_s: float = 0.4
 
 
 @dataclass
@@ -349,7 +350,7 @@ def episode_frames(
         tol_s = tolerances.camera_s
         spec = next((c for c in recipe.cameras if c.name == cam.name), None)
         if spec is not None:
-            tol_s = max(tol_s, 2.0 / spec.fps)
+            tol_s = max(tol_s, 4.0 / spec.fps)
         h = hold(times, grid, seconds_to_ns(tol_s))
         image_index[cam.name] = np.maximum(h.index, 0)
         stale[f"camera/{cam.name}"] = h.stale
@@ -361,7 +362,7 @@ def episode_frames(
         environment=environment.astype(np.float32),
         image_index=image_index,
         stale=stale,
-        dropped=dict(dropped),
+        dropped={k: v for k, v in dropped.items() if v},
         _images=images,
     )
 

@@ -134,13 +134,13 @@ def find_recordings(inputs: Iterable[str | Path]) -> list[Path]:
     return found
 
 
-def _check_fps(fps: float) -> int:
+def _check_fps(fps: float, what: str = "fps") -> int:
     try:
         value = float(fps)
     except (TypeError, ValueError):
-        raise ExportError(f"fps must be a number, got {fps!r}") from None
+        raise ExportError(f"{what} must be a number, got {fps!r}") from None
     if not value > 0 or value != round(value):
-        raise ExportError(f"fps must be a positive whole number (LeRobot datasets have an integer fps), got {fps}")
+        raise ExportError(f"{what} must be a positive whole number (LeRobot datasets have an integer fps), got {fps}")
     return int(round(value))
 
 
@@ -174,7 +174,7 @@ def _dir_size(path: Path) -> int:
 class _Dataset:
     """The LeRobot dataset being written: created with the layout of the first episode exported."""
 
-    def __init__(self, root: Path, repo_id: str, fps: int, video_codec: str) -> None:
+    def __init__(self, root: Path, repo_id: str, fps: int | None, video_codec: str) -> None:
         self.root = root
         self.repo_id = repo_id
         self.fps = fps
@@ -257,7 +257,7 @@ def export_lerobot(
     inputs: list[Path],
     out: Path,
     repo_id: str | None = None,
-    fps: float = 30,
+    fps: float | None = 30,
     only: str = "success",
     overwrite: bool = False,
     keep_gappy: bool = False,
@@ -269,6 +269,8 @@ def export_lerobot(
     """Export recorded episodes to a LeRobot dataset at `out`; returns what was done.
 
     inputs: .mcap files and/or directories (searched recursively).
+    fps: the frame rate of the grid and the dataset (a whole number); None takes the
+        recipe's rates.record_fps (of the first episode that passes the label filter).
     only: "success" keeps episodes labelled success; "all" keeps every labelled or unlabelled one.
     keep_gappy: also export episodes with stale frames (otherwise they are skipped and reported).
     progress: called before the first and after each input recording.
@@ -278,7 +280,7 @@ def export_lerobot(
     """
     started = time.perf_counter()
     out = Path(out)
-    fps_int = _check_fps(fps)
+    fps_int = None if fps is None else _check_fps(fps)
     if only not in ONLY_CHOICES:
         raise ExportError(f"only must be one of {', '.join(ONLY_CHOICES)}, got {only!r}")
     if out.exists() and not overwrite:
@@ -301,7 +303,7 @@ def export_lerobot(
         return ExportSummary(
             out=str(out),
             repo_id=repo_id,
-            fps=fps_int,
+            fps=dataset.fps or 0,
             episodes_in=len(files),
             episodes=dataset.episodes,
             frames=dataset.frames,
@@ -310,7 +312,7 @@ def export_lerobot(
             exported=exported,
             size_bytes=size,
             seconds=time.perf_counter() - started,
-            recorded_seconds=dataset.frames / fps_int,
+            recorded_seconds=dataset.frames / dataset.fps if dataset.fps else 0.0,
         )
 
     from democollect.export.lerobot_compat import quiet_fast_writer
@@ -322,7 +324,7 @@ def export_lerobot(
             for i, path in enumerate(files):
                 ok = False
                 try:
-                    exported.append(_export_one(path, dataset, fps_int, only, keep_gappy, tolerances))
+                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances))
                     ok = True
                 except _Skip as e:
                     skipped.append(SkippedEpisode(str(path), str(e)))
@@ -370,7 +372,7 @@ class _Skip(Exception):
 
 
 def _export_one(
-    path: Path, dataset: _Dataset, fps: int, only: str, keep_gappy: bool, tolerances: Tolerances
+    path: Path, dataset: _Dataset, only: str, keep_gappy: bool, tolerances: Tolerances
 ) -> ExportedEpisode:
     """Read, check, resample and write one recording; raises _Skip with the reason to leave it out."""
     with _unreadable_is_skipped():
@@ -379,6 +381,8 @@ def _export_one(
     if only == "success" and label != "success":
         raise _Skip(f"label is {label or 'missing'} (only success episodes are exported; use --only all)")
     recipe = _recipe_of(path, metadata)
+    if dataset.fps is None:  # no --fps: the first exported recipe's record_fps sets it
+        dataset.fps = _check_fps(recipe.rates.record_fps, f"{path}: the recipe's rates.record_fps")
     with _unreadable_is_skipped():
         cams = sorted(t for t in recorded_topics(path) if t.startswith("/camera/") and t.endswith("/image"))
         episode = read_topics(path, [ROBOT_STATE, ROBOT_COMMAND, OBJECT_STATES, EPISODE_EVENT, *cams])
@@ -389,7 +393,7 @@ def _export_one(
                 f"its streams differ from the dataset's ({layout.describe()} vs {dataset.layout.describe()}); "
                 "export it to a separate dataset"
             )
-        frames = episode_frames(episode, recipe, layout, fps, tolerances)
+        frames = episode_frames(episode, recipe, layout, dataset.fps, tolerances)
         stale = frames.gappy_frames
         if stale and not keep_gappy:
             detail = ", ".join(f"{k} {v}" for k, v in frames.stale_counts().items())

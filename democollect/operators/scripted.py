@@ -124,7 +124,6 @@ class ScriptedOperator:
         rng = np.random.default_rng(self.seed)
         self.style = Style.draw(rng)
         self._noise = SmoothNoise(rng, self.style.noise_sigma)
-        self._rng = rng
         self.phase = "start"
         self.task_index = 0
         self.retries = 0  # failed grasps this episode
@@ -134,16 +133,16 @@ class ScriptedOperator:
         self._width = self.open_width
         self._segment: Segment | None = None
         self._segment_end_phase = ""  # which phase started the current move
-        self._careful = False
         self._phase_t = 0.0
         self._arrived_t: float | None = None
         self._lag_since: float | None = None
         self._noise_scale = 1.0
         self._last_t: float | None = None
         self._width_ref = (0.0, 0.0)
-        self._offset = np.zeros(3)  # held block centre minus EE point, world frame
         self._lift_start_z = 0.0
         self._seen_width = 0.0
+        self._fresh: set[str] = set()  # keys seen in the latest observation
+        self._grip: Pose | None = None  # the held block in the EE frame, as last seen
 
     @property
     def done(self) -> bool:
@@ -154,6 +153,7 @@ class ScriptedOperator:
         """The goal pose and gripper width for this instant."""
         t = float(obs.t)
         self._seen_width = float(obs.gripper_width)
+        self._fresh = set(obs.objects)
         for key, pose in obs.objects.items():
             self._seen[key] = pose
         if self._nominal is None:
@@ -225,6 +225,7 @@ class ScriptedOperator:
                 return
             block = self._seen.get(self.task.obj)
             self._lift_start_z = float(block.position[2]) if block is not None else -math.inf
+            self._grip = obs.ee_pose.inverse().compose(block) if block is not None else None
             self._enter("lift", t)
 
     def _phase_lift(self, obs: OperatorObservation, t: float) -> None:
@@ -233,26 +234,44 @@ class ScriptedOperator:
             up[2] = self._carry_z(obs)
             self._move(obs, t, Pose(up, self._nominal.orientation), careful=False, tag="lift")
         if self._arrived(obs, t, 0.02):
-            block = self._seen.get(self.task.obj)
-            lifted = block is not None and block.position[2] > self._lift_start_z + 0.03
-            if lifted and self._holding(obs):
+            key = self.task.obj
+            if key not in self._fresh and t - self._arrived_t < 1.0:
+                return  # not in sight: look a moment longer before judging the grasp
+            if key not in self._fresh:
+                lifted = True  # still unseen: trust the feel of the gripper (it did not shut)
+            else:
+                block = self._seen[key]
+                lifted = block.position[2] > self._lift_start_z + 0.03 and self._holding(obs)
+                self._grip = obs.ee_pose.inverse().compose(block)
+            if lifted:
                 self._segment_end_phase = ""
                 self._enter("carry", t)
             else:
                 self._enter("retry", t)
 
     def _phase_retry(self, obs: OperatorObservation, t: float) -> None:
+        self._segment = None  # stop where the hand is, let go and look again
         self._width = self.open_width
         if t - self._phase_t < 0.5:
-            return  # let go and look again
+            return
         self.retries += 1
         self._task_retries += 1
         self._segment_end_phase = ""
-        if self._task_retries >= MAX_RETRIES:
-            self.task_index += 1  # give up on this object
-            self._next_task(t)
-        else:
-            self._enter("approach", t)
+        self._enter("back_off", t)
+
+    def _phase_back_off(self, obs: OperatorObservation, t: float) -> None:
+        """Straight up before trying again, so the open hand does not sweep into anything."""
+        if self._segment_end_phase != "back_off":
+            up = self._nominal.position.copy()
+            up[2] = max(up[2], self._carry_z(obs))
+            self._move(obs, t, Pose(up, self._nominal.orientation), careful=False, tag="back_off")
+        if self._arrived(obs, t, 0.02):
+            self._segment_end_phase = ""
+            if self._task_retries >= MAX_RETRIES:
+                self.task_index += 1  # give up on this object
+                self._next_task(t)
+            else:
+                self._enter("approach", t)
 
     def _phase_carry(self, obs: OperatorObservation, t: float) -> None:
         if not self._holding(obs):
@@ -310,7 +329,6 @@ class ScriptedOperator:
         duration = move_duration(start, end, self.style.peak_speed * factor, self.style.peak_ang_speed, self.style.min_move_s)
         self._segment = Segment(start, end, t + self.style.reaction_s, duration)
         self._segment_end_phase = tag
-        self._careful = careful
         self._arrived_t = None
         self._lag_since = None
 
@@ -343,8 +361,8 @@ class ScriptedOperator:
             self._lag_since = None
 
     def _with_tremor(self, pose: Pose, t: float) -> Pose:
-        careful = self.phase in ("descend", "close", "lower", "release") or self.done
-        target = CAREFUL_NOISE if careful else 1.0
+        careful = self.phase in ("descend", "close", "lower", "release")
+        target = 0.0 if self.done else CAREFUL_NOISE if careful else 1.0  # done: the hand rests
         dt = 0.0 if self._last_t is None else max(0.0, t - self._last_t)
         self._last_t = t
         self._noise_scale += (target - self._noise_scale) * (1.0 - math.exp(-dt / NOISE_TAU))
@@ -417,7 +435,7 @@ class ScriptedOperator:
     def _carry_z(self, obs: OperatorObservation) -> float:
         """EE height that carries the block's bottom CARRY_CLEARANCE over every other object."""
         key = self.task.obj
-        block = self._seen.get(key, obs.ee_pose)
+        block = self._held_block(obs) or obs.ee_pose
         below_ee = obs.ee_pose.position[2] - block.position[2]  # how far the block centre hangs below the EE
         bottom = self._top_of_everything(key) + CARRY_CLEARANCE
         return max(bottom + half_height(self._size(key), block) + below_ee, 0.12)
@@ -449,7 +467,7 @@ class ScriptedOperator:
     def _place_ee_pose(self, obs: OperatorObservation, release: bool) -> Pose | None:
         """EE pose that puts the held block at the place spot (over it at carry height, or at release)."""
         spot = self._place_spot()
-        block = self._seen.get(self.task.obj)
+        block = self._held_block(obs)
         if spot is None or block is None:
             return None
         where, ref_yaw = spot
@@ -467,11 +485,22 @@ class ScriptedOperator:
             pos[2] = max(self._carry_z(obs), where[2] - offset[2] + HOVER)
         return Pose(pos, top_down(yaw_of(ee.orientation) + turn))
 
+    def _held_block(self, obs: OperatorObservation) -> Pose | None:
+        """Where the block of the task is: as seen now, else (while held) where the hand holds it, else last seen."""
+        key = self.task.obj
+        if key in self._fresh:
+            return self._seen[key]
+        if self._grip is not None and self.phase in ("lift", "carry", "lower"):
+            return obs.ee_pose.compose(self._grip)
+        return self._seen.get(key)
+
     def _holding(self, obs: OperatorObservation) -> bool:
         """The block looks to be in the hand: close to the EE point and the fingers not shut."""
-        block = self._seen.get(self.task.obj)
-        if block is None:
+        if obs.gripper_width < 0.004:
+            return False  # the fingers shut: nothing between them
+        if self.task.obj not in self._fresh:
             return True  # out of sight for a moment: assume nothing changed
+        block = self._seen[self.task.obj]
         size = self._size(self.task.obj)
         near = np.linalg.norm(block.position - obs.ee_pose.position) <= 0.5 * float(np.max(size)) + 0.02
         return bool(near and obs.gripper_width > 0.3 * float(min(size[0], size[1])))

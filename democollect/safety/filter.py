@@ -207,9 +207,8 @@ class SafetyFilter:
             self._advance(now_s)
             held = self._target
             assert held is not None
-            return self._decision(
-                now_s, "rejected_invalid", "goal position or width is not finite", held, None, goal, float(gripper_width)
-            )
+            reason = "goal position or width is not finite"
+            return self._decision(now_s, "rejected_invalid", reason, held, None, goal, float(gripper_width))
         raw_width = float(gripper_width)
         g = Config.from_pose(goal, self._clip_width(raw_width))
         prefix = ""
@@ -235,7 +234,8 @@ class SafetyFilter:
             else:
                 self._state = "waiting_reengage"
                 outcome = "rejected_jump"
-                reason = f"goal {d * 1000:.0f} mm / {math.degrees(a):.0f} deg from the held pose; {self._reengage_hint()}"
+                reason = f"goal {d * 1000:.0f} mm / {math.degrees(a):.0f} deg from the held pose; "
+                reason += self._reengage_hint()
         else:
             jump, d, a = self.jumps.jump(g, self._prev_goal)
             far, d_cmd = self.jumps.too_far(g, self._require())
@@ -276,7 +276,8 @@ class SafetyFilter:
             self._hold()
             if self._state != "paused":
                 self._state = "link_lost"
-            reason = f"no goal for {self.deadman.silent_for(now_s):.3f} s (link_timeout {self.deadman.timeout} s): holding"
+            silent = self.deadman.silent_for(now_s)
+            reason = f"no goal for {silent:.3f} s (link_timeout {self.deadman.timeout} s): holding"
             return self._decision(now_s, "held_link_lost", reason, self._target, None)
         blocked = self._advance(now_s)
         if blocked is not None:
@@ -347,7 +348,8 @@ class SafetyFilter:
             return "rejected_wall", f"{where}: kept the held pose (clamp needs a start inside the walls)", chk
         res = self.guard.slide(start, g)
         self._set_target(res.config, True)
-        return "clamped", f"{where}: stopped at the last safe pose on the way (fraction {res.fraction:.3f}), slid along the wall", chk
+        how = f"stopped at the last safe pose on the way (fraction {res.fraction:.3f}), slid along the wall"
+        return "clamped", f"{where}: {how}", chk
 
     def _advance(self, now_s: float) -> PathResult | None:
         """Move the command towards the target for the time since the last step.

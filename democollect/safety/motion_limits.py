@@ -51,7 +51,7 @@ class MotionLimits:
             spec.max_linear_speed,
             math.radians(spec.max_angular_speed_deg),
             spec.max_gripper_speed,
-            float(getattr(spec, "max_step_dt", DEFAULT_MAX_STEP_DT)),
+            float(spec.max_step_dt),
         )
 
     def pose_fraction(self, current: Config, target: Config, dt: float) -> float:
@@ -94,9 +94,9 @@ class JumpRule:
         """The rule from a recipe's SafetySpec (angles default when the spec has none)."""
         return cls(
             spec.jump_threshold,
-            math.radians(float(getattr(spec, "jump_angle_deg", DEFAULT_JUMP_ANGLE_DEG))),
+            math.radians(float(spec.jump_angle_deg)),
             spec.reengage_distance,
-            math.radians(float(getattr(spec, "reengage_angle_deg", DEFAULT_REENGAGE_ANGLE_DEG))),
+            math.radians(float(spec.reengage_angle_deg)),
         )
 
     def jump(self, goal: Config, previous: Config | None) -> tuple[bool, float, float]:

@@ -22,6 +22,9 @@ from democollect.recipes import CameraSpec, Recipe
 from democollect.vision.base import CameraFrame
 
 
+READY_TIMEOUT_S = 60.0
+
+
 @dataclass(frozen=True)
 class SceneSnapshot:
     """What the renderer needs to pose its replica."""
@@ -41,6 +44,8 @@ def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multipro
     cell = Workcell(recipe, seed=0)
     c, body = cell.client, cell.robot.body
     specs = {s.name: s for s in recipe.cameras}
+    cell.render(next(iter(specs.values())))  # warm the renderer's caches before saying ready
+    conn.send("ready")
     while True:
         request = conn.recv()
         if request is None:
@@ -71,6 +76,10 @@ class SimCameraProcess:
         self._proc = ctx.Process(target=_render_worker, args=(recipe.to_yaml(), child), name="sim-cameras", daemon=True)
         self._proc.start()
         child.close()
+        # The first episode must not start before the renderer can draw it.
+        if not self._conn.poll(READY_TIMEOUT_S) or self._conn.recv() != "ready":
+            self.close()
+            raise RuntimeError(f"the sim camera renderer did not start within {READY_TIMEOUT_S:.0f} s")
 
     def capture(self, t_ns: int, names: list[str]) -> bool:
         """Ask for frames of `names` showing the scene now; False (skipped) while busy."""
