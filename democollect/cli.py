@@ -345,7 +345,7 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
 @click.option("--json", "as_json", is_flag=True)
 def bench_record_cmd(seconds: float, as_json: bool) -> None:
     """Recorder throughput, and the loop's rate with recording on versus off."""
-    from democollect.bench.record_bench import bench_record
+    from democollect.bench.record_loop_bench import bench_record
 
     _bench_out("bench record", bench_record(seconds=seconds), as_json)
 

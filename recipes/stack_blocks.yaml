@@ -63,7 +63,7 @@ cameras:
     width: 320
     height: 240
     fov_deg: 60
-    fps: 10
+    fps: 6  # rendered in its own process: ~50 ms a frame on one core
     position: [1.25, 0.0, 0.55]
     look_at: [0.6, 0.0, 0.05]
 rates:

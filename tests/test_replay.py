@@ -77,9 +77,9 @@ def test_replay_of_a_failure_is_a_failure(short_episode):
     assert r["ee_rms_mm"] <= 5.0
 
 
-def test_tracking_error_measures_the_replay(episode):
+def test_tracking_error_measures_the_replay(short_episode):
     """Commands moved 2 cm sideways: the replay's hand is then ~2 cm off the recorded one."""
-    plan = plan_from_mcap(episode)
+    plan = plan_from_mcap(short_episode)
     shift = np.array([0.0, 0.02, 0.0])
     plan.commands = [dataclasses.replace(c, pose=Pose(c.pose.position + shift, c.pose.orientation)) for c in plan.commands]
     r = run_plan(plan).to_dict()
@@ -157,16 +157,17 @@ def test_bad_inputs_are_clear_errors(episode, tmp_path):
         replay_mcap(episode, speed=0, timing="sometimes")
 
 
-def test_replay_many(episode, short_episode, tmp_path):
+def test_replay_many(short_episode, tmp_path):
     d = tmp_path / "many"
-    d.mkdir()
-    shutil.copy(episode, d / "a.mcap")
-    shutil.copy(short_episode, d / "b.mcap")
+    (d / "sub").mkdir(parents=True)
+    shutil.copy(short_episode, d / "a.mcap")
+    shutil.copy(short_episode, d / "sub" / "b.mcap")
     (d / "c.mcap").write_bytes(b"broken")
     s = replay_many(d)
     assert s["episodes"] == 2 and s["errors"] == 1
+    assert s["error_details"][0]["path"].endswith("c.mcap")
     assert s["agree"] == 2 and s["agree_rate"] == 1.0
-    assert s["success"] == 1 and s["recorded_success"] == 1
+    assert s["success"] == 0 and s["recorded_success"] == 0
     assert s["ee_rms_within_limit"] == 2
     json.dumps(s)
 

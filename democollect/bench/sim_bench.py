@@ -2,9 +2,10 @@
 
 The arm is driven as in real use: the scripted operator sends goals at the headset rate
 while the backend runs IK at the control rate and steps physics at physics_hz, with
-blocks grasped, carried and stacked. `steps_per_s` counts physics steps over the time
-spent inside `robot.advance` (physics + IK + motors); `loop_realtime_factor` counts the
-whole `sim --operator` loop (operator and object tracker too).
+blocks grasped, carried and stacked, episode after episode for a wall-clock budget
+(resets are not timed). `steps_per_s` counts physics steps over the time spent inside
+`robot.advance` (physics + IK + motors); `loop_realtime_factor` counts the whole
+`sim --operator` loop (operator and object tracker too).
 
 Times are this process's CPU time, so other work on the machine (it has 2 cores, shared)
 does not distort the figures; the wall-clock real-time factor is reported beside them.
@@ -20,14 +21,14 @@ from democollect.sim.workcell import Workcell
 from democollect.vision.sim_tracker import SimObjectTracker
 
 
-def bench_sim(task: str | Recipe = "stack_blocks", seconds: float = 20.0, seed: int = 0) -> dict:
-    """Run `seconds` of simulated time (scripted episodes back to back) and time it.
+def bench_sim(task: str | Recipe = "stack_blocks", seconds: float = 5.0, seed: int = 0) -> dict:
+    """Run scripted episodes back to back for about `seconds` of wall time and time them.
 
     Returns {"task", "physics_hz", "ik_hz", "episodes", "sim_seconds", "steps",
     "steps_per_s", "realtime_factor" (= steps_per_s / physics_hz), "loop_realtime_factor",
     "wall_realtime_factor", "cpu_s", "wall_s"}.
     """
-    if seconds <= 0:
+    if not seconds > 0:
         raise ValueError(f"seconds must be > 0, got {seconds}")
     recipe = task if isinstance(task, Recipe) else load_recipe(task)
     workcell = Workcell(recipe, seed=seed)
@@ -38,13 +39,13 @@ def bench_sim(task: str | Recipe = "stack_blocks", seconds: float = 20.0, seed: 
     steps, episode = 0, 0
     sim_s = cpu_advance = cpu_loop = wall_loop = 0.0
     try:
-        while sim_s < seconds:
+        while wall_loop < seconds:
             workcell.reset(seed + episode)
             operator.reset(seed + episode)
             episode += 1
             first_step = robot.steps
             cpu0, wall0 = time.process_time(), time.perf_counter()
-            while sim_s + workcell.time < seconds and workcell.time < recipe.episode.time_limit_s:
+            while workcell.time < recipe.episode.time_limit_s and wall_loop + time.perf_counter() - wall0 < seconds:
                 t = workcell.time
                 seen = {s.key: s.pose for s in tracker.update(t)}
                 obs = OperatorObservation(t, robot.arm.get_pose(), robot.gripper.get_gripper_width(), seen)

@@ -9,8 +9,9 @@ and the hand retreats. Each seed is a different person-day: peak speed, tremor a
 reaction time vary; the tremor is smooth and calmer when the hand is near an object.
 
 It tolerates a safety layer that refuses or limits goals (moves restart from where the
-hand really is), objects that vanish for a moment (the last seen pose is used), and a
-grasp that fails (the block is not in the hand after lifting: it tries again).
+hand really is), objects that vanish for a moment (the last seen pose is used, and a held
+block is taken to stay where the hand holds it), and a grasp that fails (the block is not
+in the hand after lifting, or it drops: the hand backs off and tries again).
 """
 
 from __future__ import annotations

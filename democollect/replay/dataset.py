@@ -48,11 +48,11 @@ def _info(root: Path) -> dict[str, Any]:
         raise ReplayError(f"{path}: cannot read: {e}") from None
 
 
-def _read_table(files: list[Path], filters: list | None = None) -> Any:
+def _read_table(files: list[Path], filters: list | None = None, columns: list[str] | None = None) -> Any:
     import pyarrow.parquet as pq
 
     try:
-        tables = [pq.read_table(f, filters=filters) for f in files]
+        tables = [pq.read_table(f, filters=filters, columns=columns) for f in files]
     except Exception as e:  # noqa: BLE001 - pyarrow's ArrowInvalid / OSError on a damaged file
         raise ReplayError(f"cannot read {', '.join(map(str, files))}: {e}") from None
     import pyarrow as pa
@@ -67,7 +67,7 @@ def dataset_episodes(dataset_dir: str | Path) -> list[int]:
     files = sorted((root / "meta" / "episodes").rglob("*.parquet"))
     if not files:
         raise ReplayError(f"{root}: the dataset lists no episodes (meta/episodes/ is empty)")
-    df = _read_table(files)
+    df = _read_table(files, columns=["episode_index"])
     return sorted(int(i) for i in df["episode_index"])
 
 
@@ -75,7 +75,7 @@ def _episode_task(root: Path, index: int) -> str | None:
     files = sorted((root / "meta" / "episodes").rglob("*.parquet"))
     if not files:
         return None
-    df = _read_table(files)
+    df = _read_table(files, columns=["episode_index", "tasks"])
     rows = df[df["episode_index"] == index]
     if rows.empty:
         return None

@@ -23,6 +23,7 @@ from democollect.geometry import Pose
 from democollect.recipes import CameraSpec
 from democollect.replay.plan import ReplayError, ReplayPlan
 from democollect.success import evaluate_conditions, half_height
+from democollect.video import Mp4Writer, VideoError
 
 DEFAULT_VIDEO_FPS = 15.0
 DEFAULT_CAMERA = CameraSpec(name="replay", width=480, height=360, fov_deg=50.0, position=[1.3, 0.55, 0.75],
@@ -141,8 +142,6 @@ def run_plan(
         _set_start(cell, plan)
         plan.targets = cell.target_poses()  # recorded ones, plus the layout's for any not recorded
         if video is not None:
-            from democollect.video import Mp4Writer
-
             writer = Mp4Writer(video, fps=video_fps, width=spec.width, height=spec.height)
         errors, grip_errors, n_commands = _run(cell, plan, pacer, writer, spec, video_fps)
         frames = writer.close().frames if writer is not None else 0
@@ -150,6 +149,8 @@ def run_plan(
         final = cell.object_poses()
         success = cell.is_success()
         details = [f"{'ok' if r.ok else 'no'}: {r.detail}" for r in evaluate_conditions(plan.recipe, cell.poses())]
+    except VideoError as e:
+        raise ReplayError(f"{plan.source}: the video could not be written: {e}") from None
     finally:
         if writer is not None:
             writer.abort()

@@ -178,7 +178,7 @@ class Workcell:
 
     def success_details(self) -> list[str]:
         """One readable line per success condition (for reports)."""
-        return [f"{'ok ' if r.ok else 'no '} {r.detail}" for r in evaluate_conditions(self.recipe, self.poses())]
+        return [f"{'ok' if r.ok else 'no'}: {r.detail}" for r in evaluate_conditions(self.recipe, self.poses())]
 
     def render(self, camera: CameraSpec, show_targets: bool = False) -> np.ndarray:
         """HxWx3 uint8 RGB image from a recipe camera.

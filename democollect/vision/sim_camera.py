@@ -77,9 +77,16 @@ class SimCameraProcess:
         self._proc.start()
         child.close()
         # The first episode must not start before the renderer can draw it.
-        if not self._conn.poll(READY_TIMEOUT_S) or self._conn.recv() != "ready":
+        try:
+            ready = self._conn.poll(READY_TIMEOUT_S) and self._conn.recv() == "ready"
+        except EOFError:
+            ready = False
+        if not ready:
             self.close()
-            raise RuntimeError(f"the sim camera renderer did not start within {READY_TIMEOUT_S:.0f} s")
+            raise RuntimeError(
+                f"the sim camera renderer process did not start (exit code {self._proc.exitcode}); "
+                "if this runs from an interactive script, put the code under `if __name__ == '__main__':`"
+            )
 
     def capture(self, t_ns: int, names: list[str]) -> bool:
         """Ask for frames of `names` showing the scene now; False (skipped) while busy."""
