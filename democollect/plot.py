@@ -164,7 +164,9 @@ def episode_series(episode: Episode) -> EpisodeSeries:
                 heights.setdefault(key, [])
         for key in heights:
             heights[key].append((rel(t), [seen.get(key, np.nan)]))
-    objects = {k: Series(np.array([t for t, _ in rows]), np.array([v for _, v in rows], dtype=float)) for k, rows in heights.items()}
+    objects = {
+        k: Series(np.array([t for t, _ in rows]), np.array([v for _, v in rows], dtype=float)) for k, rows in heights.items()
+    }
 
     end = episode.duration_s
     for s in (ee, goal, command):

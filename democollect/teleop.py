@@ -418,7 +418,7 @@ class TeleopStation:
             return
         self._next_foxglove = max(self._next_foxglove + 1.0 / FOXGLOVE_HZ, now - 1.0 / FOXGLOVE_HZ)
         arm = self.rig.backend.arm
-        cams = {name: camera_model.optical_pose(spec) for name, spec in self._camera_specs.items()}
+        cams = {name: camera_model.camera_pose(spec) for name, spec in self._camera_specs.items()}
         self.sink.log(ch.TF, fox.frame_transforms(t_ns, arm.get_pose(), self._objects, cams), t_ns)  # type: ignore[union-attr]
         objs = []
         for s in self._objects:

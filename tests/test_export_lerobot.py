@@ -287,10 +287,14 @@ def test_bad_recordings_are_reported_and_bad_messages_dropped(small, tmp_path) -
 def test_a_camera_stream_that_stops_is_flagged(tmp_path) -> None:
     d = tmp_path / "rec"
     cam = camera_image_topic("front")
-    write_synthetic_episode(d / "c.mcap", SyntheticSpec(duration_s=2.0, gaps=((cam, 1.0, 2.1),)))
+    write_synthetic_episode(d / "c.mcap", SyntheticSpec(duration_s=3.0, gaps=((cam, 1.0, 3.1),)))
     summary = export_lerobot([d], tmp_path / "ds", repo_id=REPO, keep_gappy=True)
-    # The camera tolerance is 0.25 s (or two periods of the recipe's 10 fps): frames after ~1.25 s are stale.
-    assert 18 <= summary.exported[0].stale_frames <= 24
+    # The camera tolerance is camera_s, or four periods of the recipe's camera fps if longer:
+    # frames later than 1 s + tolerance are stale.
+    fps = load_recipe("stack_blocks").cameras[0].fps
+    tol = max(Tolerances().camera_s, 4.0 / fps)
+    expected = (3.0 - (1.0 + tol)) * 30
+    assert expected - 4 <= summary.exported[0].stale_frames <= expected + 4
 
 
 def test_clear_errors_before_any_work(small, tmp_path) -> None:

@@ -165,7 +165,8 @@ def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
         notes.append("the first robot state has no usable joint positions: the arm starts at the recipe's home")
     missing = sorted(object_keys - first.keys())
     if missing:
-        notes.append(f"never seen in the recording, placed by the layout of seed {_seed(episode.metadata)}: {', '.join(missing)}")
+        seed = _seed(episode.metadata)
+        notes.append(f"never seen in the recording, placed by the layout of seed {seed}: {', '.join(missing)}")
     return ReplayPlan(
         recipe=recipe,
         source=str(path),

@@ -30,9 +30,9 @@ from democollect.vision.base import ObjectState
 
 T0_NS = 1_700_000_000_000_000_000  # a realistic wall-clock epoch (ns)
 FRAME_PHASE = 0.4  # headset frames arrive this fraction of a control period after a tick
-DONE_HOLD_S = 0.5
-PRE_ROLL_STEPS = 60  # at most 3 s of pre-roll
-PRE_ROLL_MARGIN = 0.12  # m inside the workspace box where the pre-roll leaves the hand  # recording goes on this long after the operator is done
+DONE_HOLD_S = 0.5  # recording goes on this long after the operator is done
+PRE_ROLL_STEPS = 60  # at most 3 s of pre-roll (0.05 s steps)
+PRE_ROLL_MARGIN = 0.12  # m inside the workspace box where the pre-roll leaves the hand
 
 
 @dataclass(frozen=True)
@@ -118,7 +118,8 @@ def _record(path: Path, recipe: Recipe, cell, seed: int, time_limit_s: float, t0
     rec = Recorder(path, metadata, fsync_interval_s=None)
     rec.log(ch.EPISODE_EVENT, streams.episode_event("start", 1), t0_ns)
     for o in recipe.objects:
-        rec.log(ch.OBJECT_LIFECYCLE, streams.object_lifecycle("create", o.key, o.type, o.size, o.color, o.display_name), t0_ns)
+        create = streams.object_lifecycle("create", o.key, o.type, o.size, o.color, o.display_name)
+        rec.log(ch.OBJECT_LIFECYCLE, create, t0_ns)
     rec.log(ch.SAFETY_DECISION, safety.reset(arm.get_pose(), grip.get_gripper_width(), 0.0).to_dict(), t0_ns)
 
     dt = 1.0 / recipe.rates.control_hz

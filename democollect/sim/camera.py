@@ -7,36 +7,15 @@ turned into world poses exactly as with a real calibrated camera.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from democollect.geometry import Pose, matrix_to_quat
 from democollect.recipes import CameraSpec
+from democollect.vision.camera_model import camera_pose, intrinsics
+
+__all__ = ["camera_pose", "intrinsics", "render"]
 
 NEAR = 0.01  # m, clipping planes of the render
 FAR = 10.0
-
-
-def intrinsics(spec: CameraSpec) -> np.ndarray:
-    """3x3 pinhole matrix K for the spec's image size and vertical field of view (square pixels)."""
-    fy = spec.height / (2.0 * math.tan(math.radians(spec.fov_deg) / 2.0))
-    return np.array([[fy, 0.0, spec.width / 2.0], [0.0, fy, spec.height / 2.0], [0.0, 0.0, 1.0]])
-
-
-def camera_pose(spec: CameraSpec) -> Pose:
-    """World pose of the camera's optical frame (x right, y down, z along the view)."""
-    eye = np.asarray(spec.position, dtype=float)
-    forward = np.asarray(spec.look_at, dtype=float) - eye
-    if np.linalg.norm(forward) < 1e-9:
-        raise ValueError(f"camera {spec.name!r}: look_at equals position")
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, np.asarray(spec.up, dtype=float))
-    if np.linalg.norm(right) < 1e-9:
-        raise ValueError(f"camera {spec.name!r}: up is parallel to the viewing direction")
-    right /= np.linalg.norm(right)
-    down = np.cross(forward, right)
-    return Pose(eye, matrix_to_quat(np.column_stack([right, down, forward])))
 
 
 def render(client, spec: CameraSpec) -> np.ndarray:

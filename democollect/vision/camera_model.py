@@ -15,14 +15,16 @@ def intrinsics(spec: CameraSpec) -> np.ndarray:
     return np.array([[fy, 0.0, spec.width / 2.0], [0.0, fy, spec.height / 2.0], [0.0, 0.0, 1.0]])
 
 
-def optical_pose(spec: CameraSpec) -> Pose:
-    """World pose of the camera's optical frame (z forward, x right, y down), as Foxglove expects."""
+def camera_pose(spec: CameraSpec) -> Pose:
+    """World pose of the camera's optical frame (z forward, x right, y down: OpenCV's, and Foxglove's)."""
     eye = np.asarray(spec.position, dtype=float)
     forward = np.asarray(spec.look_at, dtype=float) - eye
+    if np.linalg.norm(forward) < 1e-9:
+        raise ValueError(f"camera {spec.name!r}: look_at equals position")
     forward /= np.linalg.norm(forward)
     right = np.cross(forward, np.asarray(spec.up, dtype=float))
     if np.linalg.norm(right) < 1e-9:
-        raise ValueError(f"camera {spec.name}: up is parallel to the viewing direction")
+        raise ValueError(f"camera {spec.name!r}: up is parallel to the viewing direction")
     right /= np.linalg.norm(right)
     down = np.cross(forward, right)
     return Pose(eye, matrix_to_quat(np.column_stack([right, down, forward])))
