@@ -4,8 +4,10 @@
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
-# Python 3.12 (LeRobot 0.6 needs it): on the PATH, or from pyenv.
-PYTHON312 ?= $(shell command -v python3.12 2>/dev/null || ls -1 $$HOME/.pyenv/versions/3.12*/bin/python3.12 /usr/local/bin/python3.12 2>/dev/null | head -n 1)
+# Python 3.12 (LeRobot 0.6 needs it): the first candidate that really runs (a pyenv shim
+# for a version that is not active is on the PATH but fails).
+PYTHON312 ?= $(shell for p in python3.12 $$HOME/.pyenv/versions/3.12*/bin/python3.12 /usr/local/bin/python3.12 /usr/bin/python3.12; do \
+	"$$p" -c 'import sys; assert sys.version_info[:2] == (3, 12)' >/dev/null 2>&1 && { command -v "$$p"; break; }; done)
 export HF_HUB_OFFLINE := 1
 export HF_DATASETS_OFFLINE := 1
 

@@ -294,10 +294,13 @@ def replay_cmd(path, dataset, episode, speed, video, as_json) -> None:
 @click.option("--out", default=None, type=click.Path(path_type=Path), help="PNG file (default FILE.png)")
 def plot_cmd(path: Path, out: Path | None) -> None:
     """One figure of an episode: hand vs goal, gripper, object heights, wall hits, link gaps."""
-    from democollect.plot import plot_episode
+    from democollect.plot import PlotError, plot_episode
 
     out = out or path.with_suffix(".png")
-    plot_episode(path, out)
+    try:
+        plot_episode(path, out)
+    except PlotError as err:
+        raise click.ClickException(str(err)) from None
     click.echo(str(out))
 
 

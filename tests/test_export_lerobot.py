@@ -8,7 +8,9 @@ frame — independently of the exporter's code.
 
 from __future__ import annotations
 
+import json
 import os
+import re
 import shutil
 import sys
 from pathlib import Path
@@ -19,13 +21,15 @@ import pytest
 pytest.importorskip("lerobot")
 os.environ["HF_HUB_OFFLINE"] = "1"
 
+from democollect import __version__  # noqa: E402
 from democollect.episodes.channels import ROBOT_COMMAND, ROBOT_STATE, camera_image_topic, validate_message  # noqa: E402
 from democollect.episodes.reader import read_episode  # noqa: E402
-from democollect.export import ExportError, Tolerances, export_lerobot  # noqa: E402
+from democollect.export import ExportError, SidecarError, Tolerances, export_lerobot, validate_sidecar  # noqa: E402
 from democollect.export.features import ACTION, ACTION_NAMES, ENVIRONMENT, STATE, STATE_NAMES  # noqa: E402
 from democollect.export.synthetic import SyntheticSpec, SyntheticTruth, write_synthetic_episode  # noqa: E402
 from democollect.geometry import quat_angle, slerp  # noqa: E402
 from democollect.recipes import load_recipe  # noqa: E402
+from democollect.replay.dataset import plan_from_dataset  # noqa: E402
 
 FPS = 30
 REPO = "test/export"
@@ -349,4 +353,105 @@ def test_missing_lerobot_is_a_clear_error(small, tmp_path, monkeypatch) -> None:
     monkeypatch.setitem(sys.modules, "lerobot.datasets.lerobot_dataset", None)  # import now fails
     with pytest.raises(ExportError, match=r"pip install 'democollect\[lerobot\]'"):
         export_lerobot([small], tmp_path / "ds")
+    assert list(tmp_path.iterdir()) == []
+
+
+# --- meta/democollect.json: what a replay of each episode needs ------------------------------
+
+
+def _first_visible(truth: SyntheticTruth) -> dict[str, np.ndarray]:
+    """Each object's pose in the first update (log-time order) where it is visible."""
+    out: dict[str, np.ndarray] = {}
+    for row in truth.objects:
+        for key, (pose, visible) in row.items():
+            if visible:
+                out.setdefault(key, pose)
+    return out
+
+
+def test_sidecar_holds_what_each_episode_recorded(exported, recorded) -> None:
+    out, summary, _ = exported
+    d, truths = recorded
+    data = json.loads((out / "meta" / "democollect.json").read_text())
+    validate_sidecar(data)
+    assert data["format"] == "democollect.dataset/1" and data["democollect_version"] == __version__
+    assert sorted(data["episodes"]) == ["0", "1"]  # the exported ones: ep0 and ep2 (ep1 is a failure)
+    recipe_text = read_episode(d / "ep0.mcap").metadata["recipe"]
+    for index, truth, seed in (("0", truths[0], 0), ("1", truths[2], 2)):
+        e = data["episodes"][index]
+        assert e["source"] == str(truth.path.resolve()) == str(Path(summary.exported[int(index)].path).resolve())
+        assert e["label"] == "success" and e["seed"] == seed and e["recipe"] == recipe_text
+        # Targets: the recorded static objects (not the recipe's nominal poses, 1 cm away).
+        assert set(e["targets"]) == {"target_1", "target_2"}
+        for key, pose in truth.targets.items():
+            np.testing.assert_allclose(e["targets"][key], pose, atol=1e-12)
+        nominal = load_recipe("stack_blocks").targets[0].pose.to_pose().position
+        assert np.linalg.norm(np.asarray(e["targets"]["target_1"][:3]) - nominal) > 0.009
+        # Objects: the first visible recorded pose of each (targets kept apart).
+        first = _first_visible(truth)
+        assert set(e["objects"]) == {"block_1", "block_2"}
+        for key in e["objects"]:
+            np.testing.assert_allclose(e["objects"][key], first[key], atol=1e-12)
+        np.testing.assert_allclose(e["joints"], truth.state[0, 8:15], atol=1e-12)
+        assert e["joints_time_ns"] == int(truth.state_t[0])
+        assert e["frame_0_time_ns"] == int(_grid(truth)[0])
+    # LeRobot still loads the dataset with the extra file in meta/.
+    assert _load(out).num_episodes == 2
+
+
+def test_sidecar_validation_names_the_field(exported) -> None:
+    out, _, _ = exported
+    good = json.loads((out / "meta" / "democollect.json").read_text())
+    bad_cases = [
+        ({**good, "format": "democollect.dataset/9"}, "format"),
+        ({**good, "episodes": {"x": good["episodes"]["0"]}}, "episodes.x"),
+        ({**good, "episodes": {"0": {**good["episodes"]["0"], "seed": "3"}}}, "episodes.0.seed"),
+        ({**good, "episodes": {"0": {**good["episodes"]["0"], "targets": {"target_1": [0.5, 0, 0.02]}}}},
+         "episodes.0.targets.target_1"),
+        ({**good, "episodes": {"0": {k: v for k, v in good["episodes"]["0"].items() if k != "recipe"}}}, "recipe"),
+    ]
+    for data, where in bad_cases:
+        with pytest.raises(SidecarError, match=re.escape(where)):
+            validate_sidecar(data)
+
+
+def test_sidecar_gives_replay_an_object_unseen_in_the_frames(tmp_path) -> None:
+    """Commands start 1 s late, block_2 is hidden from 0.5 s: the frames never show it, the recording did."""
+    d = tmp_path / "rec"
+    spec = SyntheticSpec(duration_s=2.0, camera_hz=0, seed=7, hidden=("block_2", 0.5, 9.0),
+                         gaps=((ROBOT_COMMAND, 0.0, 1.0),))
+    truth = write_synthetic_episode(d / "late.mcap", spec)
+    export_lerobot([d], tmp_path / "ds", repo_id=REPO)
+    env = np.asarray(_load(tmp_path / "ds").hf_dataset[ENVIRONMENT], dtype=np.float64)
+    assert (env[:, 15] == 0).all()  # block_2 not visible in any frame
+    plan = plan_from_dataset(tmp_path / "ds", 0)
+    first = _first_visible(truth)["block_2"]
+    np.testing.assert_allclose(plan.objects["block_2"].position, first[:3], atol=1e-12)
+    assert any("block_2" in n and "first recorded pose" in n for n in plan.notes)
+    assert plan.targets_source == "dataset" and plan.seed == 7 and plan.label == "success"
+    np.testing.assert_allclose(plan.targets["target_2"].position, truth.targets["target_2"][:3], atol=1e-12)
+
+
+def test_recordings_without_targets_leave_them_to_the_recorded_seed(tmp_path) -> None:
+    d = tmp_path / "rec"
+    write_synthetic_episode(d / "n.mcap", SyntheticSpec(duration_s=1.0, camera_hz=0, seed=5, targets=False))
+    export_lerobot([d], tmp_path / "ds", repo_id=REPO)
+    side = json.loads((tmp_path / "ds" / "meta" / "democollect.json").read_text())
+    assert side["episodes"]["0"]["targets"] == {}
+    plan = plan_from_dataset(tmp_path / "ds", 0)
+    # No layout search: the workcell places the targets by the recorded seed, as an MCAP replay does.
+    assert plan.targets == {} and plan.targets_source == "layout of seed 5" and plan.seed == 5
+
+
+def test_a_failure_writing_the_sidecar_leaves_nothing(small, tmp_path, monkeypatch) -> None:
+    """The file is written in the staging directory after LeRobot's finalize: failing there still cleans up."""
+    import democollect.export.lerobot_export as le
+
+    def full_disk(root, records):
+        (Path(root) / "meta" / "democollect.json").write_text("{")  # a torn write
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(le, "write_sidecar", full_disk)
+    with pytest.raises(ExportError, match="No space left"):
+        export_lerobot([small], tmp_path / "ds", repo_id=REPO)
     assert list(tmp_path.iterdir()) == []

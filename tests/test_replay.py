@@ -20,6 +20,7 @@ from democollect.episodes.reader import iter_messages, read_episode  # noqa: E40
 from democollect.geometry import Pose  # noqa: E402
 from democollect.recipes import load_recipe, recipe_from_yaml  # noqa: E402
 from democollect.replay import ReplayError, replay_dataset, replay_many, replay_mcap, run_plan  # noqa: E402
+from democollect.replay.dataset import plan_from_dataset  # noqa: E402
 from democollect.replay.mcap_plan import plan_from_mcap  # noqa: E402
 from democollect.replay.sim_recording import record_scripted_episode  # noqa: E402
 from democollect.video import probe, read_frame  # noqa: E402
@@ -187,13 +188,28 @@ def dataset(tmp_path_factory, episode) -> Path:
     return out
 
 
-def test_replay_from_dataset(dataset, replayed):
+def _sidecar(ds: Path) -> dict:
+    return json.loads((ds / "meta" / "democollect.json").read_text())
+
+
+def test_replay_from_dataset(dataset, episode, replayed):
+    """Through the exported meta/democollect.json: recipe, seed and the recorded targets, nothing guessed."""
+    entry = _sidecar(dataset)["episodes"]["0"]
+    mcap = plan_from_mcap(episode)
+    assert entry["seed"] == SEED and entry["label"] == "success" and entry["source"] == str(episode.resolve())
+    assert entry["recipe"] == read_episode(episode).metadata["recipe"]
+    assert set(entry["targets"]) == set(mcap.targets) == {"target_1", "target_2"}
+    for key, pose in mcap.targets.items():  # the same recorded poses the MCAP replay starts from
+        np.testing.assert_allclose(entry["targets"][key], [*pose.position, *pose.orientation], atol=1e-12)
+    for key, pose in mcap.objects.items():
+        np.testing.assert_allclose(entry["objects"][key], [*pose.position, *pose.orientation], atol=1e-12)
+    np.testing.assert_allclose(entry["joints"], mcap.start_joints, atol=1e-12)
+
     r = replay_dataset(dataset, 0, speed=0)
     assert JSON_KEYS <= r.keys()
     json.dumps(r)
     assert r["timing"] == "frames"
-    # no target poses in the dataset: they come from the sim layout its start poses match
-    assert r["targets_source"].startswith(f"layout of seed {SEED}")
+    assert r["targets_source"] == "dataset" and r["seed"] == SEED and r["label"] == "success"
     assert r["success"] is True and r["recorded_success"] is True
     assert r["compared_states"] > 400  # ~15 s at 30 fps
     # actions sampled and held at 30 fps lag the 90 Hz commands: looser than the MCAP replay
@@ -201,15 +217,42 @@ def test_replay_from_dataset(dataset, replayed):
     assert all(v < 20.0 for v in r["object_final_error_mm"].values())
 
 
-def test_dataset_sidecar_targets_win(dataset, tmp_path, recipe):
-    """meta/democollect.json, when an exporter writes it, gives the targets (here: far away)."""
+def test_dataset_without_the_sidecar_finds_the_layout_seed(dataset, tmp_path, recipe):
+    """Without meta/democollect.json the targets come from the sim layout its start poses match."""
     ds = tmp_path / "ds"
     shutil.copytree(dataset, ds)
+    recorded = _sidecar(ds)["episodes"]["0"]["targets"]
+    (ds / "meta" / "democollect.json").unlink()
+    plan = plan_from_dataset(ds, 0)  # the recipe from the task sentence, as before
+    assert plan.recipe.name == recipe.name
+    assert plan.targets_source.startswith(f"layout of seed {SEED}") and plan.seed == SEED
+    for key, pose in plan.targets.items():
+        np.testing.assert_allclose(pose.position, recorded[key][:3], atol=1e-6)
+    assert plan.label is None
+
+
+def _edit_sidecar(src: Path, dst: Path, **entry) -> None:
+    shutil.copytree(src, dst)
+    data = _sidecar(dst)
+    data["episodes"]["0"].update(entry)
+    (dst / "meta" / "democollect.json").write_text(json.dumps(data))
+
+
+def test_dataset_sidecar_targets_win(dataset, tmp_path, recipe):
+    """The exported file's targets are what the replay uses (here moved far away: no success)."""
     far = {t.key: [0.8, 0.2, 0.02 + 0.04 * i, 0.0, 0.0, 0.0, 1.0] for i, t in enumerate(recipe.targets)}
-    (ds / "meta" / "democollect.json").write_text(json.dumps({"episodes": {"0": {"targets": far, "seed": SEED}}}))
-    r = replay_dataset(ds, 0, speed=0)
+    _edit_sidecar(dataset, tmp_path / "ds", targets=far)
+    r = replay_dataset(tmp_path / "ds", 0, speed=0)
     assert r["targets_source"] == "dataset"
     assert r["success"] is False and r["recorded_success"] is False
+
+
+def test_dataset_without_recorded_targets_uses_the_recorded_seed(dataset, tmp_path):
+    """A recording without targets (hardware, say): the workcell's layout of the recorded seed, no search."""
+    _edit_sidecar(dataset, tmp_path / "ds", targets={})
+    r = replay_dataset(tmp_path / "ds", 0, speed=0, max_seed=-1)  # a search would find nothing
+    assert r["targets_source"] == f"layout of seed {SEED}"
+    assert r["success"] is True and r["recorded_success"] is True
 
 
 def test_dataset_errors(dataset, tmp_path):
@@ -217,3 +260,6 @@ def test_dataset_errors(dataset, tmp_path):
         replay_dataset(dataset, 5, speed=0)
     with pytest.raises(ReplayError, match="not a LeRobot dataset"):
         replay_dataset(tmp_path, 0, speed=0)
+    _edit_sidecar(dataset, tmp_path / "bad", seed="zero")
+    with pytest.raises(ReplayError, match=r"democollect\.json: episodes\.0\.seed: must be an integer"):
+        plan_from_dataset(tmp_path / "bad", 0)

@@ -1,6 +1,7 @@
 """Export of recorded episodes: resampling onto a fixed-fps grid, and the LeRobot exporter.
 
-`export_lerobot` is the entry point (docs/export.md). lerobot itself is an optional
+`export_lerobot` is the entry point (docs/export.md); `read_sidecar` reads the
+meta/democollect.json it writes beside LeRobot's files. lerobot itself is an optional
 extra, imported only when an export runs.
 """
 
@@ -15,6 +16,7 @@ from democollect.export.lerobot_export import (
     export_lerobot,
     find_recordings,
 )
+from democollect.export.sidecar import SidecarError, read_sidecar, validate_sidecar
 
 __all__ = [
     "EpisodeFrames",
@@ -24,9 +26,12 @@ __all__ = [
     "ExportProgress",
     "ExportSummary",
     "ExportedEpisode",
+    "SidecarError",
     "SkippedEpisode",
     "Tolerances",
     "episode_frames",
     "export_lerobot",
     "find_recordings",
+    "read_sidecar",
+    "validate_sidecar",
 ]

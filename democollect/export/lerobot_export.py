@@ -4,7 +4,9 @@
 (export/episode_frames.py) and writes it with `LeRobotDataset.create` / `add_frame` /
 `save_episode` / `finalize`, fully offline. The dataset is built in a temporary sibling
 of the output directory and renamed into place at the end, so a failed export leaves
-nothing half-written at the output path. lerobot is an optional extra, imported here only.
+nothing half-written at the output path. Beside LeRobot's meta files it writes
+meta/democollect.json (export/sidecar.py): per episode, what its replay needs. lerobot
+is an optional extra, imported here only.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from democollect.export.episode_frames import (
 )
 from democollect.export.features import ACTION, ENVIRONMENT, STATE, ExportLayout, image_key
 from democollect.export.read import read_topics, recorded_topics
+from democollect.export.sidecar import EpisodeRecord, episode_record, write_sidecar
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
 
 logger = logging.getLogger(__name__)
@@ -183,6 +186,7 @@ class _Dataset:
         self.ds: Any = None
         self.episodes = 0
         self.frames = 0
+        self.records: dict[int, EpisodeRecord] = {}  # meta/democollect.json, by episode index
 
     def open(self, layout: ExportLayout) -> None:
         from lerobot.configs import RGBEncoderConfig
@@ -338,6 +342,7 @@ def export_lerobot(
                     summary(0),
                 )
             dataset.finalize()
+        write_sidecar(dataset.root, dataset.records)  # inside the staging directory: renamed with it
         _move_into_place(dataset.root, out)
     except BaseException as e:
         if dataset.ds is not None:
@@ -401,7 +406,9 @@ def _export_one(
         if dataset.ds is None:
             dataset.open(layout)
         index = dataset.episodes
+        record = episode_record(path, metadata, label, recipe, episode, int(frames.times_ns[0]))
         dataset.write(frames, recipe.task or metadata.get("task_sentence", ""))
+        dataset.records[index] = record
     except EpisodeSkip as e:
         raise _Skip(str(e)) from None
     return ExportedEpisode(index, str(path), frames.n_frames, label, stale, frames.dropped)

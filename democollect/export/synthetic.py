@@ -2,7 +2,8 @@
 
 `write_synthetic_episode` records a real MCAP file with the episode Recorder, following
 the recording contract: `/headset/goal`, `/robot/command` and `/robot/state` at ~90 Hz
-with timing jitter, `/objects/state` at ~30 Hz, a camera's JPEG frames at ~15 Hz,
+with timing jitter, `/objects/state` at ~30 Hz (the recipe's objects, and its targets as
+static objects, as the station records them), a camera's JPEG frames at ~15 Hz,
 `/episode/event` and `/link/stats`. The values are smooth functions of time (the hand
 sweeps and turns about a downward-pointing orientation, so quaternion w crosses 0 and
 the w >= 0 convention of recorded poses flips the sign, as on a real robot), and every
@@ -29,7 +30,7 @@ from democollect.episodes.channels import (
 )
 from democollect.episodes.foxglove import compressed_image
 from democollect.episodes.recorder import Recorder
-from democollect.geometry import normalize_quat, quat_from_axis_angle, quat_multiply
+from democollect.geometry import Pose, normalize_quat, quat_from_axis_angle, quat_multiply
 from democollect.recipes import Recipe, load_recipe
 
 T0_NS = 1_700_000_000_000_000_000  # a realistic wall-clock epoch (ns)
@@ -58,6 +59,7 @@ class SyntheticSpec:
     hidden: tuple[str, float, float] | None = ("block_2", 1.0, 1.6)  # (key, from, to): visible False
     absent: tuple[str, float, float] | None = None  # (key, from, to): left out of /objects/state
     bad_state_every: int = 0  # every n-th /robot/state message is malformed (6 joints): not in the truth
+    targets: bool = True  # the recipe's targets in every /objects/state update (at target_poses)
 
 
 @dataclass
@@ -76,6 +78,7 @@ class SyntheticTruth:
     objects: list[dict[str, tuple[np.ndarray, bool]]] = field(default_factory=list)  # key -> (pose 7, visible)
     camera_t: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     camera_level: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # grey level of each frame
+    targets: dict[str, np.ndarray] = field(default_factory=dict)  # key -> pose 7, recorded in every update
 
 
 def ee_position(t: float) -> np.ndarray:
@@ -108,6 +111,26 @@ def object_pose(key: str, t: float, duration: float) -> np.ndarray:
         q = quat_from_axis_angle([0, 0, 1], 0.8 * s)
         return np.concatenate([[0.5 + 0.05 * s, 0.12, 0.02], normalize_quat(q)])
     return np.array([0.5, -0.12, 0.02, 0.0, 0.0, 0.0, 1.0])
+
+
+def target_poses(recipe: Recipe, seed: int) -> dict[str, np.ndarray]:
+    """Each target's pose [x, y, z, qx, qy, qz, qw]: the recipe's (relative_to resolved), moved off it in x, y.
+
+    The move (1 cm + 2 mm per seed in x, -5 mm in y) keeps the recorded targets apart from
+    the recipe's nominal ones, so a test can tell which it got.
+    """
+    specs = {t.key: t for t in recipe.targets}
+    shift = Pose([0.01 + 0.002 * seed, -0.005, 0.0])
+    out: dict[str, Pose] = {}
+
+    def resolve(key: str) -> Pose:
+        if key not in out:
+            spec = specs[key]
+            local = spec.pose.to_pose()
+            out[key] = shift.compose(local) if spec.relative_to is None else resolve(spec.relative_to).compose(local)
+        return out[key]
+
+    return {k: np.concatenate([resolve(k).position, resolve(k).orientation]) for k in specs}
 
 
 def camera_level(i: int) -> int:
@@ -214,6 +237,8 @@ def write_synthetic_episode(
         cmd_v.append(goal)
 
     obj_t, obj_rows = [], []
+    targets = target_poses(recipe, spec.seed) if spec.targets else {}
+    truth.targets = targets
     for t in _times(spec.objects_hz, d, spec.jitter_s, rng):
         if not kept(OBJECT_STATES, t):
             continue
@@ -228,6 +253,10 @@ def write_synthetic_episode(
                 {"key": key, "pose": _pose_dict(pose), "velocity": [0.0] * 3, "angular_velocity": [0.0] * 3,
                  "visible": visible}
             )
+        items += [
+            {"key": key, "pose": _pose_dict(pose), "velocity": [0.0] * 3, "angular_velocity": [0.0] * 3, "visible": True}
+            for key, pose in targets.items()
+        ]
         events.append((ns(t), 3, OBJECT_STATES, {"objects": items}))
         obj_t.append(ns(t))
         obj_rows.append(row)

@@ -5,17 +5,21 @@ LeRobot. Its `action` rows are re-issued at the dataset's fps (action k from fra
 time), its `observation.state` is the reference and gives the start joints and gripper,
 and `observation.environment_state` gives the objects' start and final poses.
 
-What a dataset does not hold is taken from elsewhere, in this order:
+What the LeRobot files do not hold comes from `meta/democollect.json`, which the exporter
+writes (export/sidecar.py): per episode the recipe, the layout seed, the recorded target
+poses, each object's first visible recorded pose (used for an object never visible in
+the episode's frames), the label and the source recording. A dataset without it (or an
+episode it does not list) falls back, in this order:
 
-- the recipe: `recipe=` if given, else `meta/democollect.json` (see below), else the
-  recipe in recipes/ whose task sentence is the episode's task;
-- the target poses: `meta/democollect.json`, else the sim layout whose objects start where
-  the episode's do (the station lays a sim scene out from the episode seed, and the
-  same seed gives the same targets: seeds 0..max_seed are tried), else the recipe's
-  nominal targets (reported in `targets_source`; success is then only indicative).
+- the recipe: `recipe=` if given, else the recipe in recipes/ whose task sentence is the
+  episode's task;
+- the target poses: the sim layout whose objects start where the episode's do (the
+  station lays a sim scene out from the episode seed, and the same seed gives the same
+  targets: seeds 0..max_seed are tried), else the recipe's nominal targets (reported in
+  `targets_source`; success is then only indicative).
 
-`meta/democollect.json`, when an exporter writes it: {"episodes": {"<index>": {"recipe":
-<YAML text>, "seed": <int>, "targets": {<key>: [x, y, z, qx, qy, qz, qw]}, "label": ...}}}.
+With the file but without recorded targets (a recording that lacked them), the targets
+are the workcell layout of the recorded seed, as in an MCAP replay.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from democollect.export.sidecar import SIDECAR_PATH, SidecarError, read_sidecar
 from democollect.geometry import Pose
 from democollect.recipes import RECIPES_DIR, Recipe, RecipeError, load_recipe, recipe_from_yaml
 from democollect.replay.plan import Command, ReplayError, ReplayPlan, nominal_targets, pose_from_row
@@ -33,7 +38,6 @@ from democollect.replay.plan import Command, ReplayError, ReplayPlan, nominal_ta
 STATE = "observation.state"
 ACTION = "action"
 ENVIRONMENT = "observation.environment_state"
-SIDECAR = "meta/democollect.json"
 DEFAULT_MAX_SEED = 10_000
 LAYOUT_MATCH_M = 0.003  # an object's recorded start may lie this far (xy) from the layout's
 
@@ -84,15 +88,12 @@ def _episode_task(root: Path, index: int) -> str | None:
 
 
 def _sidecar(root: Path, index: int) -> dict[str, Any]:
-    path = root / SIDECAR
-    if not path.is_file():
-        return {}
+    """Episode `index`'s entry of meta/democollect.json ({} if there is no file or no entry)."""
     try:
-        data = json.loads(path.read_text())
-        entry = data.get("episodes", {}).get(str(index), {})
-    except (OSError, ValueError, AttributeError) as e:
-        raise ReplayError(f"{path}: cannot read: {e}") from None
-    return entry if isinstance(entry, dict) else {}
+        data = read_sidecar(root)
+    except SidecarError as e:
+        raise ReplayError(str(e)) from None
+    return {} if data is None else data["episodes"].get(str(index), {})
 
 
 def _resolve_recipe(recipe: Any, side: dict[str, Any], task: str | None, root: Path) -> Recipe:
@@ -102,7 +103,7 @@ def _resolve_recipe(recipe: Any, side: dict[str, Any], task: str | None, root: P
         if recipe is not None:
             return load_recipe(recipe)
         if side.get("recipe"):
-            return recipe_from_yaml(side["recipe"], source=f"{root / SIDECAR}")
+            return recipe_from_yaml(side["recipe"], source=f"{root / SIDECAR_PATH}")
     except RecipeError as e:
         raise ReplayError(str(e)) from None
     for path in sorted(RECIPES_DIR.glob("*.yaml")):
@@ -160,6 +161,31 @@ def _layout_targets(recipe: Recipe, seed: int) -> dict[str, Pose]:
     rng = np.random.default_rng(seed)
     sample_objects(recipe, rng)  # the workcell draws objects first, then targets, from one generator
     return sample_targets(recipe, rng)
+
+
+def _targets(
+    rec: Recipe, side: dict[str, Any], starts: dict[str, Pose], max_seed: int | None, notes: list[str]
+) -> tuple[dict[str, Pose], str, int]:
+    """(targets, targets_source, seed). Targets left out are placed by the workcell's layout of `seed`."""
+    seed = side.get("seed")
+    recorded = {k: pose_from_row(np.asarray(v, dtype=float)) for k, v in side.get("targets", {}).items()}
+    wanted = [t.key for t in rec.targets]
+    if not wanted:
+        return {}, "none", seed or 0
+    if all(k in recorded for k in wanted):
+        return recorded, "dataset", seed or 0
+    if seed is not None:  # the recorded seed: the layout the station had (sim), as an MCAP replay does
+        missing = [k for k in wanted if k not in recorded]
+        if recorded:
+            notes.append(f"targets not recorded, placed by the layout of seed {seed}: {', '.join(missing)}")
+        return recorded, f"layout of seed {seed}", seed
+    found = find_layout_seed(rec, {k: p.position for k, p in starts.items()},
+                             DEFAULT_MAX_SEED if max_seed is None else int(max_seed))
+    if found is not None:
+        return _layout_targets(rec, found), f"layout of seed {found} (matched to the start poses)", found
+    notes.append("the dataset holds no target poses and no sim layout matches its start poses: "
+                 "targets at the recipe's nominal poses, so success is only indicative")
+    return nominal_targets(rec), "recipe nominal", 0
 
 
 def plan_from_dataset(
@@ -222,22 +248,17 @@ def plan_from_dataset(
                 finals[key] = pose_from_row(env[seen[-1], cols])
 
     notes: list[str] = []
-    seed = int(side.get("seed", 0) or 0)
-    targets_source = "dataset"
-    if side.get("targets"):
-        targets = {k: pose_from_row(np.asarray(v, dtype=float)) for k, v in side["targets"].items()}
-    elif not rec.targets:
-        targets, targets_source = {}, "none"
-    else:
-        found = find_layout_seed(rec, {k: p.position for k, p in starts.items()},
-                                 DEFAULT_MAX_SEED if max_seed is None else int(max_seed))
-        if found is not None:
-            seed, targets = found, _layout_targets(rec, found)
-            targets_source = f"layout of seed {found} (matched to the start poses)"
-        else:
-            targets, targets_source = nominal_targets(rec), "recipe nominal"
-            notes.append("the dataset holds no target poses and no sim layout matches its start poses: "
-                         "targets at the recipe's nominal poses, so success is only indicative")
+    # Objects never visible in the frames: their first recorded pose, if the recording saw them.
+    recorded_starts = side.get("objects", {})
+    late = [k for k in rec.object_keys if k not in starts and k in recorded_starts]
+    for key in late:
+        starts[key] = pose_from_row(np.asarray(recorded_starts[key], dtype=float))
+    if late:
+        notes.append(f"never visible in the dataset's frames, started at their first recorded pose: {', '.join(late)}")
+    targets, targets_source, seed = _targets(rec, side, starts, max_seed, notes)
+    unseen = [k for k in rec.object_keys if k not in starts]
+    if unseen:
+        notes.append(f"never seen in the episode, placed by the layout of seed {seed}: {', '.join(unseen)}")
 
     joints = state[0, s_joints] if len(s_joints) == 7 else None
     return ReplayPlan(
