@@ -98,7 +98,7 @@ def teleop_cmd(task, headset, operator, seed, port, host, duration, episodes, as
 
     recipe = _recipe(task)
     if headset == "udp":
-        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}")
+        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}", err=True)
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo)
     if as_json:
@@ -121,7 +121,7 @@ def record_cmd(task, headset, operator, seed, port, host, episodes, out_dir, tim
 
     recipe = _recipe(task)
     if headset == "udp":
-        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}")
+        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}", err=True)
     view = StatusView(enabled=not as_json, interactive=headset == "udp")
     with view:
         summary = run_record(

@@ -190,14 +190,16 @@ def _check_episode(e: Any, where: str) -> None:
     for key in ("source", "recipe", "frame_0_time_ns", "targets", "objects"):
         _check(key in e, where, f"lacks {key!r}")
     _check(isinstance(e["source"], str), f"{where}.source", "must be a string")
-    _check(isinstance(e["recipe"], str) and e["recipe"].strip() != "", f"{where}.recipe", "must be the recipe YAML text")
+    recipe = e["recipe"]
+    _check(isinstance(recipe, str) and recipe.strip() != "", f"{where}.recipe", "must be the recipe YAML text")
     _check(e.get("label") is None or isinstance(e["label"], str), f"{where}.label", "must be a string or null")
     _check(e.get("seed") is None or _is_int(e["seed"]), f"{where}.seed", "must be an integer or null")
     _check(_is_int(e["frame_0_time_ns"]), f"{where}.frame_0_time_ns", "must be an integer (ns)")
     _check_poses(e["targets"], f"{where}.targets")
     _check_poses(e["objects"], f"{where}.objects")
     joints = e.get("joints")
-    _check(joints is None or _finite(joints, N_JOINTS) is not None, f"{where}.joints", "must be 7 finite numbers or null")
+    ok = joints is None or _finite(joints, N_JOINTS) is not None
+    _check(ok, f"{where}.joints", "must be 7 finite numbers or null")
     t = e.get("joints_time_ns")
     _check(t is None or _is_int(t), f"{where}.joints_time_ns", "must be an integer (ns) or null")
     _check((joints is None) == (t is None), f"{where}.joints_time_ns", "is set exactly when joints is")
@@ -211,7 +213,8 @@ def validate_sidecar(data: Any) -> None:
     episodes = data.get("episodes")
     _check(isinstance(episodes, dict), "episodes", "must be an object of episode index -> entry")
     for index, entry in episodes.items():
-        _check(isinstance(index, str) and index.isascii() and index.isdigit(), f"episodes.{index}", "the key must be an episode index")
+        is_index = isinstance(index, str) and index.isascii() and index.isdigit()
+        _check(is_index, f"episodes.{index}", "the key must be an episode index")
         _check_episode(entry, f"episodes.{index}")
 
 

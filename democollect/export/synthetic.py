@@ -254,7 +254,8 @@ def write_synthetic_episode(
                  "visible": visible}
             )
         items += [
-            {"key": key, "pose": _pose_dict(pose), "velocity": [0.0] * 3, "angular_velocity": [0.0] * 3, "visible": True}
+            {"key": key, "pose": _pose_dict(pose), "velocity": [0.0] * 3, "angular_velocity": [0.0] * 3,
+             "visible": True}
             for key, pose in targets.items()
         ]
         events.append((ns(t), 3, OBJECT_STATES, {"objects": items}))
