@@ -20,7 +20,6 @@ import time
 from collections import deque
 from dataclasses import dataclass, field, replace
 
-import numpy as np
 
 from democollect import streams
 from democollect.episodes import channels as ch
@@ -152,6 +151,10 @@ class TeleopStation:
             return
         self._known_object_keys = set()
         self._log_lifecycle_changes(t_ns)
+        # where the link stands as the recording begins (later events record only changes)
+        self.sink.log(ch.LINK_EVENT, streams.link_event(
+            self.link_state.name.lower(), str(self.endpoint.peer), "link state at recording start"), t_ns)
+        self.sink.log(ch.LINK_STATS, self.endpoint.stats.counters(), t_ns)
         for name, spec in self._camera_specs.items():
             self.sink.log(
                 ch.camera_calibration_topic(name),

@@ -19,7 +19,7 @@ from democollect.session import open_station, run_record, sim_headset_thread
 
 ALWAYS = [
     ch.HEADSET_GOAL, ch.ROBOT_COMMAND, ch.ROBOT_STATE, ch.OBJECT_STATES, ch.OBJECT_LIFECYCLE,
-    ch.SAFETY_DECISION, ch.LINK_STATS, ch.EPISODE_EVENT, ch.TF, ch.SCENE,
+    ch.SAFETY_DECISION, ch.LINK_EVENT, ch.LINK_STATS, ch.EPISODE_EVENT, ch.TF, ch.SCENE,
 ]
 
 
