@@ -142,6 +142,8 @@ def record_cmd(task, headset, operator, seed, port, host, episodes, out_dir, tim
     else:
         for e in result["episodes"]:
             click.echo(f"episode {e['index']}: {e['label']:<9} {e['duration_s']:6.1f} s  {e['path'] or ''}")
+        if not result["episodes"]:
+            click.echo("no episodes recorded")
     if summary.error:
         raise click.ClickException(summary.error)
 

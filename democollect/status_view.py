@@ -110,20 +110,21 @@ def _line(s: dict) -> str:
 
 
 def _panel(s: dict, interactive: bool):
+    from rich.markup import escape
     from rich.panel import Panel
     from rich.table import Table
 
     t = Table.grid(padding=(0, 2))
     t.add_column(style="bold")
     t.add_column()
-    t.add_row("episode", f"{_episode_text(s)}  [{s.get('state')}]")
+    t.add_row("episode", escape(f"{_episode_text(s)}  [{s.get('state')}]"))
     t.add_row("elapsed", f"{s.get('elapsed_s', 0):.1f} s")
     t.add_row("loop rate", f"{s.get('loop_hz', 0):.1f} Hz")
     link = str(s.get("link")) + (f" ({s.get('peer')})" if s.get("peer") else "") + ("  PAUSED" if s.get("paused") else "")
-    t.add_row("link", link)
+    t.add_row("link", escape(link))
     t.add_row("wall hits", str(s.get("wall_hits", 0)))
     t.add_row("objects", str(s.get("objects", 0)))
     t.add_row("kept", str(s.get("kept", 0)))
     if interactive:
-        t.add_row("keys", KEY_HELP)
+        t.add_row("keys", escape(KEY_HELP))
     return Panel(t, title=f"democollect record {s.get('task')}", expand=False)

@@ -245,8 +245,8 @@ class TeleopStation:
         if decision is not None:
             # not a reply to a goal: the feedback keeps echoing the latest goal's seq and time
             self._on_decision(decision, self._feedback.seq, self._feedback.sent_ns, t_ns)
-            if decision.outcome == "held_link_lost":
-                self._set_link(LinkState.HOLD, t_ns, decision.reason)
+            if decision.outcome == "held_link_lost" and self.link_state == LinkState.LIVE:
+                self._set_link(LinkState.HOLD, t_ns, decision.reason)  # (no headset yet stays UNKNOWN)
         self._apply_command(t_ns, -1)
         dt = min(now - self._last_advance, 0.1)  # a stalled machine must not make the sim leap
         self._last_advance = now

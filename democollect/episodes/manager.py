@@ -121,7 +121,7 @@ class EpisodeManager:
             "elapsed_s": self.elapsed_s,
             "loop_hz": st.stats.rate_hz(),
             "link": st.link_state.name.lower(),
-            "peer": str(st.endpoint.peer) if st.endpoint.peer else None,
+            "peer": "{}:{}".format(*st.endpoint.peer) if st.endpoint.peer else None,
             "paused": st.paused,
             "wall_hits": st.stats.wall_hits,
             "objects": sum(1 for o in st._objects if o.visible),
