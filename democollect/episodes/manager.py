@@ -153,9 +153,12 @@ class EpisodeManager:
                     self._start()
         except RecordingFailed as err:
             self.summary.error = str(err)
+        except KeyboardInterrupt:  # Ctrl-C: quit, keeping what was recorded
+            self.summary.quit = True
         finally:
             if self.state == EpisodeState.RECORDING:
-                self._finish("error" if self.summary.error else "failure", "session ended during the episode")
+                # kept, labelled failure: an episode cut short is no demonstration of success
+                self._finish("error" if self.summary.error else "failure", "session ended during the episode", reset=False)
             self.state = EpisodeState.DONE
             self._publish_status()
             self.station.step()  # let the headset see DONE
@@ -181,7 +184,7 @@ class EpisodeManager:
         if cmd == "quit":
             self.summary.quit = True
             if self.state == EpisodeState.RECORDING:
-                self._finish("discarded", "quit during the episode")
+                self._finish("failure", "quit during the episode (kept, labelled failure)", reset=False)
         elif cmd == "pause":
             self.station.set_paused(not self.station.paused)
         elif cmd == "start_stop":
@@ -235,9 +238,10 @@ class EpisodeManager:
             return
         self._finish(label, reason)
 
-    def _finish(self, label: str, reason: str) -> None:
+    def _finish(self, label: str, reason: str, reset: bool = True) -> None:
         rec, path = self._recorder, self._path
         self._awaiting_label = False
+        self.state = EpisodeState.IDLE
         duration = time.monotonic() - self._started
         self.station.sink = None
         summary = None
@@ -253,14 +257,15 @@ class EpisodeManager:
             path = None
         self.summary.episodes.append(EpisodeResult(self.index, path, label, duration, reason, summary))
         self.on_event(f"episode {self.index}: {label} after {duration:.1f} s ({reason})")
-        self._reset_scene()
+        if reset:
+            self._reset_scene()
 
     def _check_recording(self) -> None:
         rec = self._recorder
         if rec is not None and rec.failed:
             self.station.hold()
             error = rec.error or f"recorder dropped {rec.dropped} messages"
-            self._finish("error", f"recording failed: {error}")
+            self._finish("error", f"recording failed: {error}", reset=False)
             raise RecordingFailed(f"recording failed: {error}; the robot holds; the file so far is kept at {self._path}")
         if self.elapsed_s >= self.time_limit_s:
             self._stop(f"time limit of {self.time_limit_s:.0f} s")
