@@ -103,20 +103,24 @@ def read_metadata(path: str | Path) -> dict[str, str]:
     return merge_metadata(_metadata_records(path))
 
 
-def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iterator[RecordedMessage]:
-    """Decoded messages of a complete recording in log-time order, optionally only `topics`.
+def iter_messages(
+    path: str | Path, topics: Iterable[str] | None = None, log_time_order: bool = True
+) -> Iterator[RecordedMessage]:
+    """Decoded messages of a complete recording, optionally only `topics`.
 
+    In log-time order across topics, or with `log_time_order=False` in file order (each topic
+    still in the order it was logged; about twice as fast: no merge across topics).
     Raises UnfinishedRecordingError at the call (not at the first message) for an unfinished file.
     """
     path = Path(path)
     _require_complete(path)
-    return _iter_messages(path, None if topics is None else list(topics))
+    return _iter_messages(path, None if topics is None else list(topics), log_time_order)
 
 
-def _iter_messages(path: Path, wanted: list[str] | None) -> Iterator[RecordedMessage]:
+def _iter_messages(path: Path, wanted: list[str] | None, log_time_order: bool = True) -> Iterator[RecordedMessage]:
     with open(path, "rb") as f:
         try:
-            for _schema, channel, msg in make_reader(f).iter_messages(topics=wanted, log_time_order=True):
+            for _schema, channel, msg in make_reader(f).iter_messages(topics=wanted, log_time_order=log_time_order):
                 if channel.message_encoding != MESSAGE_ENCODING:
                     raise NotRecordingError(
                         f"{path}: channel {channel.topic} is {channel.message_encoding!r}, not democollect's JSON"
@@ -200,8 +204,11 @@ def episode_duration_s(metadata: dict[str, str], first_ns: int | None, last_ns: 
     return 0.0
 
 
-def read_episode(path: str | Path, topics: Iterable[str] | None = None) -> Episode:
+def read_episode(path: str | Path, topics: Iterable[str] | None = None, log_time_order: bool = True) -> Episode:
     """Read a complete recording (all topics, or only `topics`) into memory.
+
+    Each topic's list is in the order its messages were logged; `log_time_order=False`
+    skips the merge across topics that `iter_messages` otherwise does (faster).
 
     Raises UnfinishedRecordingError for a file without footer (run `democollect recover`),
     NotRecordingError for a file that is not an MCAP recording.
@@ -220,6 +227,8 @@ def read_episode(path: str | Path, topics: Iterable[str] | None = None) -> Episo
                 schema = summary.schemas.get(channel.schema_id)
                 episode.schemas[channel.topic] = schema.name if schema else ""
                 episode.messages.setdefault(channel.topic, [])
-    for m in iter_messages(path, wanted):
+    for topic in wanted or ():
+        episode.messages.setdefault(topic, [])
+    for m in iter_messages(path, wanted, log_time_order):
         episode.messages.setdefault(m.topic, []).append((m.log_time_ns, m.message))
     return episode

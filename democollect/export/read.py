@@ -1,9 +1,7 @@
 """Read the topics an export needs from a recording, in file order (faster than log-time order).
 
-`episodes.reader.read_episode` merges all topics into log-time order through a heap,
-which is half the reading time of an export; the exporter only needs each topic on its
-own and sorts every stream by time itself. This returns the same `Episode`, built from
-the reader's public pieces (completeness check, errors, metadata).
+A log-time merge across topics is half the reading time of an export; the exporter only
+needs each topic on its own and sorts every stream by time itself.
 """
 
 from __future__ import annotations
@@ -13,14 +11,7 @@ from pathlib import Path
 
 from mcap.reader import make_reader
 
-from democollect.episodes.channels import MESSAGE_ENCODING, decode_message
-from democollect.episodes.reader import (
-    Episode,
-    NotRecordingError,
-    UnfinishedRecordingError,
-    is_complete,
-    read_metadata,
-)
+from democollect.episodes.reader import Episode, read_episode
 
 
 def recorded_topics(path: Path) -> set[str]:
@@ -33,26 +24,7 @@ def recorded_topics(path: Path) -> set[str]:
 def read_topics(path: str | Path, topics: Iterable[str]) -> Episode:
     """An Episode with the merged metadata and, for each of `topics`, its (log_time_ns, message) list.
 
-    Within a topic, messages are in file order (the order they were logged), not sorted.
-    Raises UnfinishedRecordingError / NotRecordingError like the reader.
+    Within a topic, messages are in file order (the order they were logged), not merged
+    across topics. Raises UnfinishedRecordingError / NotRecordingError like the reader.
     """
-    path = Path(path)
-    if not is_complete(path):
-        raise UnfinishedRecordingError(path)
-    wanted = list(topics)
-    episode = Episode(path=path, metadata=read_metadata(path))
-    for topic in wanted:
-        episode.messages[topic] = []
-    with open(path, "rb") as f:
-        try:
-            for _schema, channel, msg in make_reader(f).iter_messages(topics=wanted, log_time_order=False):
-                if channel.message_encoding != MESSAGE_ENCODING:
-                    raise NotRecordingError(
-                        f"{path}: channel {channel.topic} is {channel.message_encoding!r}, not democollect's JSON"
-                    )
-                episode.messages[channel.topic].append((msg.log_time, decode_message(msg.data)))
-        except NotRecordingError:
-            raise
-        except Exception as e:  # noqa: BLE001 - McapError, zstd/lz4, struct and JSON errors of a damaged file
-            raise NotRecordingError(f"{path}: the MCAP file is damaged ({type(e).__name__}: {e})") from e
-    return episode
+    return read_episode(path, topics, log_time_order=False)
