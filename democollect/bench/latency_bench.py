@@ -38,7 +38,8 @@ def recipe_with_objects(n: int, base: str = "pick_place") -> Recipe:
     return parse_recipe(data, source=f"<{n} objects>")
 
 
-def _headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any) -> None:
+def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any) -> None:
+    """Child process body: a wandering simulated headset; puts its report on `out`."""
     from democollect.operators.sim_headset import SimulatedHeadset
     from democollect.recipes import recipe_from_yaml
 
@@ -53,7 +54,7 @@ def _headset_process(recipe_yaml: str, station_port: int, rate_hz: float, durati
     })
 
 
-def _rate_figures(times_ns: list[int] | np.ndarray) -> tuple[float, float]:
+def rate_figures(times_ns: list[int] | np.ndarray) -> tuple[float, float]:
     """(mean rate, 1% low = 1 / 99th-percentile interval) of event times."""
     t = np.asarray(times_ns, dtype=np.int64)
     if t.size < 3:
@@ -77,7 +78,7 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
     with open_station(recipe, seed=0, host="127.0.0.1", port=0) as station:
         station.episode = EpisodeStatus(state=EpisodeState.RECORDING, index=1)  # the headset's operator acts
         port = station.endpoint.address[1]
-        proc = ctx.Process(target=_headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
+        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
         proc.start()
         report = None
         deadline = time.monotonic() + duration_s + 60.0
@@ -101,8 +102,8 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
         send_times = report["send_times_ns"]
         window = (send_times[0], send_times[-1]) if send_times else (0, 0)
         updates = [t for t in st.update_times_ns if window[0] <= t <= window[1] + 50_000_000]
-        rate_mean, rate_low = _rate_figures(updates)
-        h_mean, h_low = _rate_figures(send_times)
+        rate_mean, rate_low = rate_figures(updates)
+        h_mean, h_low = rate_figures(send_times)
         goals_sent = report["goals_sent"]
         link = station.endpoint.stats
         out: dict[str, Any] = {

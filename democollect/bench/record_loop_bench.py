@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from democollect.bench.latency_bench import _headset_process, _rate_figures
+from democollect.bench.latency_bench import headset_process, rate_figures
 from democollect.bench.record_bench import bench_recorder
 from democollect.episodes.recorder import Recorder
 from democollect.link.messages import EpisodeState, EpisodeStatus
@@ -41,7 +41,7 @@ def bench_record(seconds: float = 5.0, segments: int = 6, task: str = "stack_blo
         station.episode = EpisodeStatus(state=EpisodeState.RECORDING, index=1)
         total = seconds * segments + 3.0
         proc = ctx.Process(
-            target=_headset_process,
+            target=headset_process,
             args=(recipe.to_yaml(), station.endpoint.address[1], recipe.rates.headset_hz, total, False, results),
             daemon=True,
         )
@@ -64,7 +64,7 @@ def bench_record(seconds: float = 5.0, segments: int = 6, task: str = "stack_blo
             if recorder is not None:
                 written += recorder.close({"label": "bench"}).written
             times = [t for t in station.stats.update_times_ns if t >= start_ns]
-            mean, low = _rate_figures(times)
+            mean, low = rate_figures(times)
             rates[on].append(mean)
             lows[on].append(low)
         proc.join(timeout=total + 30)
