@@ -342,7 +342,11 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     """Simulated headset over loopback: rates, latencies, losses (beside the headset's own)."""
     from democollect.bench.latency_bench import bench_latency
 
-    _bench_out("bench latency", bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood), as_json)
+    try:
+        result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood)
+    except ValueError as err:
+        raise click.ClickException(str(err)) from None
+    _bench_out("bench latency", result, as_json)
 
 
 @bench.command("record")

@@ -19,21 +19,27 @@ from democollect.link.messages import EpisodeState, EpisodeStatus
 from democollect.recipes import Recipe, load_recipe, parse_recipe
 
 
+GRID_SPACING = 0.068  # m between block centres: two footprint radii plus the layout's clearance
+
+
 def recipe_with_objects(n: int, base: str = "pick_place") -> Recipe:
-    """The base recipe with n tagged 4 cm blocks on a grid, no targets, no cameras."""
-    if n < 1:
-        raise ValueError("bench latency needs at least one object")
+    """The base recipe with n tagged 4 cm blocks on a grid inside the walls, no targets, no cameras."""
     data = load_recipe(base).model_dump(mode="json", exclude={"source"})
-    cols = max(1, int(np.ceil(np.sqrt(n))))
-    objects = []
-    for i in range(n):
-        r, c = divmod(i, cols)
-        x = 0.40 + 0.40 * (r + 0.5) / max(1, int(np.ceil(n / cols)))
-        y = -0.20 + 0.40 * (c + 0.5) / cols
-        objects.append({
+    box = data["workspace"]["box"]
+    margin = 0.03  # keeps each block's footprint inside the walls
+    xs = np.arange(box["min"][0] + margin, box["max"][0] - margin + 1e-9, GRID_SPACING)
+    ys = np.arange(box["min"][1] + margin, box["max"][1] - margin + 1e-9, GRID_SPACING)
+    capacity = xs.size * ys.size
+    if not 1 <= n <= capacity:
+        raise ValueError(f"--objects must be within 1..{capacity}: that many 4 cm blocks fit apart on the table")
+    cells = [(x, y) for x in xs for y in ys][:n]
+    objects = [
+        {
             "key": f"block_{i}", "size": [0.04, 0.04, 0.04], "color": [0.2 + 0.6 * (i % 3) / 2, 0.3, 0.8, 1.0],
-            "apriltag_id": i, "pose": {"position": [x, y, 0.02]},
-        })
+            "apriltag_id": i, "pose": {"position": [float(x), float(y), 0.02]},
+        }
+        for i, (x, y) in enumerate(cells)
+    ]
     data.update(name=f"objects_{n}", objects=objects, targets=[], cameras=[], success=[])
     return parse_recipe(data, source=f"<{n} objects>")
 
