@@ -85,17 +85,13 @@ def _onto_table(plan: ReplayPlan, key: str, pose: Pose) -> Pose:
 
 def _set_start(cell: Any, plan: ReplayPlan) -> None:
     """Objects, targets, arm and gripper as the recording started; the clock at zero."""
-    from democollect.robots.sim_panda import ARM_JOINTS
-
     for key, pose in plan.targets.items():
         cell.set_object_pose(key, pose)
     for key, pose in plan.objects.items():
         cell.set_object_pose(key, _onto_table(plan, key, pose))
     robot = cell.robot
     if plan.start_joints is not None:
-        dq = plan.start_joint_velocities if plan.start_joint_velocities is not None else np.zeros(len(ARM_JOINTS))
-        for j, q, v in zip(ARM_JOINTS, plan.start_joints, dq):
-            cell.client.resetJointState(robot.body, j, float(q), float(v))
+        robot.arm.set_joint_state(plan.start_joints, plan.start_joint_velocities)
     robot.arm.hold()  # goal and joint motor targets := where the arm now is
     robot.gripper.reset(plan.start_gripper_width)
     robot.reset_clock()

@@ -129,9 +129,19 @@ class SimPandaArm:
     # --- driven by the backend --------------------------------------------------------
     def reset(self) -> None:
         """Put the arm at the home joints, at rest, tracking the home pose."""
-        for j, q in zip(ARM_JOINTS, self.home):
-            self._c.resetJointState(self._body, j, float(q), 0.0)
-        self._set_targets(self.home)
+        self.set_joint_state(self.home)
+
+    def set_joint_state(self, joints, velocities=None) -> None:  # noqa: ANN001 - 7 floats each
+        """Put the arm at these joint positions (and velocities), holding the pose they give.
+
+        A teleport, for resets, replays and renderers; teleoperation goes through go_to_pose.
+        """
+        q = _finite(np.asarray(joints, dtype=float).reshape(len(ARM_JOINTS)), "joint positions")
+        dq = np.zeros(len(ARM_JOINTS)) if velocities is None else _finite(
+            np.asarray(velocities, dtype=float).reshape(len(ARM_JOINTS)), "joint velocities")
+        for j, qj, vj in zip(ARM_JOINTS, q, dq):
+            self._c.resetJointState(self._body, j, float(qj), float(vj))
+        self._set_targets(q)
         self._set_goal(self.get_pose())
 
     def control(self) -> None:

@@ -36,13 +36,11 @@ class SceneSnapshot:
 
 def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multiprocessing Connection
     from democollect.recipes import recipe_from_yaml
-    from democollect.robots.sim_panda import ARM_JOINTS, FINGER_JOINTS
     from democollect.sim.workcell import Workcell
     from democollect.vision.camera_model import encode_jpeg
 
     recipe = recipe_from_yaml(recipe_yaml, "<renderer>")
     cell = Workcell(recipe, seed=0)
-    c, body = cell.client, cell.robot.body
     specs = {s.name: s for s in recipe.cameras}
     cell.render(next(iter(specs.values())))  # warm the renderer's caches before saying ready
     conn.send("ready")
@@ -51,10 +49,8 @@ def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multipro
         if request is None:
             break
         t_ns, names, snap = request
-        for j, q in zip(ARM_JOINTS, snap.joints):
-            c.resetJointState(body, j, q)
-        for j in FINGER_JOINTS:
-            c.resetJointState(body, j, snap.gripper_width / 2.0)
+        cell.robot.arm.set_joint_state(snap.joints)
+        cell.robot.gripper.reset(snap.gripper_width)
         for key, pose in snap.poses.items():
             cell.set_object_pose(key, Pose.from_list(pose))
         frames = [(name, t_ns, encode_jpeg(cell.render(specs[name]))) for name in names]
