@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable
 
-from democollect.geometry import Pose
 from democollect.recipes import Recipe
 from democollect.robots.base import RobotBackend
 from democollect.vision.base import CameraSource, ObjectTracker
@@ -27,9 +26,7 @@ class Rig:
     cameras: CameraSource | None = None
     reset_scene: Callable[[int], None] | None = None
     success: Callable[[], bool] | None = None
-    target_poses: Callable[[], dict[str, Pose]] | None = None
     close_hooks: list[Callable[[], None]] = field(default_factory=list)
-    is_sim: bool = False
 
     def reset(self, seed: int) -> None:
         """Put the scene back for a new episode (sim: re-randomise; hardware: nothing)."""
@@ -81,7 +78,5 @@ def _make_sim_rig(recipe: Recipe, seed: int) -> Rig:
         cameras=cameras,
         reset_scene=lambda s: cell.reset(seed=s),
         success=cell.is_success,
-        target_poses=cell.target_poses,
         close_hooks=hooks,
-        is_sim=True,
     )

@@ -55,25 +55,23 @@ def sim_headset_thread(recipe: Recipe, station: TeleopStation, operator: str, se
 def _session(
     recipe: Recipe,
     config: SessionConfig,
-    headset: str,
-    operator: str,
     host: str,
     port: int,
-    on_event: Callable[[str], None] | None,
-    on_status: Callable[[dict], None] | None,
-    on_manager: Callable[[EpisodeManager], None] | None,
+    on_event: Callable[[str], None] | None = None,
+    on_status: Callable[[dict], None] | None = None,
+    on_manager: Callable[[EpisodeManager], None] | None = None,
     should_stop: Callable[[], bool] | None = None,
 ) -> tuple[SessionSummary, dict]:
-    if headset == "sim":
+    """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures."""
+    sim_headset = config.headset == "sim"
+    if sim_headset:
         host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
     with open_station(recipe, seed=config.seed, host=host, port=port) as station:
-        manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop)
-        if on_status is not None:
-            _wrap_status(manager, on_status)
+        manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
         if on_manager is not None:
             on_manager(manager)
-        if headset == "sim":
-            with sim_headset_thread(recipe, station, operator, config.seed) as sim:
+        if sim_headset:
+            with sim_headset_thread(recipe, station, config.operator, config.seed) as sim:
                 summary = manager.run()
                 headset_report = sim.report().to_dict()
         else:
@@ -89,16 +87,6 @@ def _session(
             "headset": headset_report,
         }
     return summary, loop
-
-
-def _wrap_status(manager: EpisodeManager, on_status: Callable[[dict], None]) -> None:
-    original = manager._publish_status
-
-    def publish() -> None:
-        original()
-        on_status(manager.status())
-
-    manager._publish_status = publish  # type: ignore[method-assign]
 
 
 def run_record(
@@ -121,7 +109,7 @@ def run_record(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
         auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True,
     )
-    summary, _loop = _session(recipe, config, headset, operator, host, port, on_event, on_status, on_manager)
+    summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager)
     return summary
 
 
@@ -145,7 +133,7 @@ def run_teleop(
         auto_start=headset == "sim", record=False,
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
-    summary, loop = _session(recipe, config, headset, operator, host, port, on_event, None, None, should_stop)
+    summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop)
     kept = summary.kept
     successes = sum(1 for e in kept if e.label == "success")
     return {

@@ -11,7 +11,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from democollect.geometry import Pose
-from democollect.link.messages import BUTTON_NAMES, HeadsetFrame
+from democollect.link.messages import BUTTON_NAMES, HeadsetFrame, pose_to_dict
 from democollect.vision.base import ObjectState
 
 
@@ -22,20 +22,15 @@ class RecordSink(Protocol):
         """Take one message; must not block."""
 
 
-def pose_dict(pose: Pose) -> dict[str, list[float]]:
-    """{"position": [...], "orientation": [...]} of a Pose."""
-    return {"position": pose.position.tolist(), "orientation": pose.orientation.tolist()}
-
-
 def headset_goal(frame: HeadsetFrame) -> dict[str, Any]:
     """/headset/goal: the decoded goal, with the headset's seq and time."""
     return {
         "session_id": frame.session_id,
         "seq": frame.seq,
         "headset_time_ns": frame.sent_ns,
-        "goal_pose": pose_dict(frame.goal_pose),
+        "goal_pose": pose_to_dict(frame.goal_pose),
         "gripper_width": float(frame.gripper_width),
-        "controller_pose": pose_dict(frame.controller_pose),
+        "controller_pose": pose_to_dict(frame.controller_pose),
         "buttons": {name: frame.buttons.held(name) for name in BUTTON_NAMES},
         "finger_bends": None if frame.finger_bends is None else [float(b) for b in frame.finger_bends],
         "known_keys": list(frame.known_keys),
@@ -45,13 +40,13 @@ def headset_goal(frame: HeadsetFrame) -> dict[str, Any]:
 
 def robot_command(goal_seq: int, pose: Pose, width: float, outcome: str) -> dict[str, Any]:
     """/robot/command: what was actually sent to the arm and gripper."""
-    return {"goal_seq": int(goal_seq), "pose": pose_dict(pose), "gripper_width": float(width), "outcome": outcome}
+    return {"goal_seq": int(goal_seq), "pose": pose_to_dict(pose), "gripper_width": float(width), "outcome": outcome}
 
 
 def robot_state(pose: Pose, width: float, q: np.ndarray, dq: np.ndarray) -> dict[str, Any]:
     """/robot/state: measured end-effector pose, gripper width, joints."""
     return {
-        "ee_pose": pose_dict(pose),
+        "ee_pose": pose_to_dict(pose),
         "gripper_width": float(width),
         "joint_positions": [float(v) for v in q],
         "joint_velocities": [float(v) for v in dq],
@@ -64,7 +59,7 @@ def object_states(states: list[ObjectState]) -> dict[str, Any]:
         "objects": [
             {
                 "key": s.key,
-                "pose": pose_dict(s.pose),
+                "pose": pose_to_dict(s.pose),
                 "velocity": [float(v) for v in s.velocity],
                 "angular_velocity": [float(v) for v in s.angular_velocity],
                 "visible": bool(s.visible),

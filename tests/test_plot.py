@@ -9,6 +9,7 @@ import pytest
 
 from democollect import streams
 from democollect.episodes import channels as ch
+from democollect.link.messages import pose_to_dict
 from democollect.episodes.reader import read_episode
 from democollect.episodes.recorder import Recorder
 from democollect.geometry import Pose
@@ -71,13 +72,13 @@ def _handmade(path: Path) -> None:
         rec.log(ch.ROBOT_STATE, streams.robot_state(pose, 0.08 - 0.02 * t, q, q), t_ns)
         rec.log(ch.ROBOT_COMMAND, streams.robot_command(i, pose, 0.08, "engaged"), t_ns)
         rec.log(ch.OBJECT_STATES, {"objects": [
-            {"key": "block_1", "pose": streams.pose_dict(Pose([0.5, 0.1, 0.02 + 0.01 * t])), "velocity": [0, 0, 0],
+            {"key": "block_1", "pose": pose_to_dict(Pose([0.5, 0.1, 0.02 + 0.01 * t])), "velocity": [0, 0, 0],
              "angular_velocity": [0, 0, 0], "visible": True},
-            {"key": "target_1", "pose": streams.pose_dict(Pose([0.68, 0.0, 0.02])), "velocity": [0, 0, 0],
+            {"key": "target_1", "pose": pose_to_dict(Pose([0.68, 0.0, 0.02])), "velocity": [0, 0, 0],
              "angular_velocity": [0, 0, 0], "visible": True},
         ]}, t_ns)
         if not 1.0 < t < 1.3:
-            rec.log(ch.HEADSET_GOAL, {"goal_pose": streams.pose_dict(pose), "gripper_width": 0.08, "seq": i}, t_ns)
+            rec.log(ch.HEADSET_GOAL, {"goal_pose": pose_to_dict(pose), "gripper_width": 0.08, "seq": i}, t_ns)
         for t_hit, outcome, walls in ((0.5, "rejected_wall", [0]), (0.6, "clamped", [])):
             if i == round(t_hit * 50):
                 rec.log(ch.SAFETY_DECISION, {"outcome": outcome, "violated_walls": walls}, t_ns)

@@ -25,6 +25,8 @@ from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus,
 from democollect.teleop import TeleopStation
 
 COMMANDS = ("start_stop", "success", "failure", "discard", "pause", "quit")
+STATUS_INTERVAL_S = 0.2  # how often the status view gets a snapshot (and on every state change)
+_LABELS = {"success": EpisodeLabel.SUCCESS, "failure": EpisodeLabel.FAILURE, "discarded": EpisodeLabel.DISCARDED}
 
 
 @dataclass
@@ -81,12 +83,16 @@ class EpisodeManager:
         config: SessionConfig,
         on_event: Callable[[str], None] | None = None,
         should_stop: Callable[[], bool] | None = None,
+        on_status: Callable[[dict], None] | None = None,
     ) -> None:
         self.station = station
         self.recipe = station.recipe
         self.config = config
         self.on_event = on_event or (lambda _msg: None)
         self.should_stop = should_stop or (lambda: False)
+        self.on_status = on_status
+        self._last_status = 0.0
+        self._status_state: EpisodeState | None = None
         self.time_limit_s = config.time_limit_s or self.recipe.episode.time_limit_s
         self.reset_time_s = config.reset_time_s if config.reset_time_s is not None else self.recipe.episode.reset_time_s
         self.commands: queue.SimpleQueue[str] = queue.SimpleQueue()
@@ -288,17 +294,23 @@ class EpisodeManager:
         self._publish_status()
 
     def _publish_status(self) -> None:
-        label = {"success": EpisodeLabel.SUCCESS, "failure": EpisodeLabel.FAILURE, "discarded": EpisodeLabel.DISCARDED}
+        """The episode status the headset sees; the status view's snapshot a few times a second."""
         last = self.summary.episodes[-1].label if self.summary.episodes else None
+        recording = self.state == EpisodeState.RECORDING
         self.station.episode = EpisodeStatus(
             state=self.state,
-            index=self.index if self.state == EpisodeState.RECORDING else len(self.summary.episodes) + (1 if self.state != EpisodeState.DONE else 0),
+            # the current episode while recording, else the next one (the last one when done)
+            index=len(self.summary.episodes) + (0 if self.state == EpisodeState.DONE else 1),
             count=self.config.episodes or 0,
             elapsed_s=self.elapsed_s,
-            label=label.get(last, EpisodeLabel.NONE) if self.state != EpisodeState.RECORDING else EpisodeLabel.NONE,
+            label=EpisodeLabel.NONE if recording else _LABELS.get(last, EpisodeLabel.NONE),
             paused=self.station.paused,
             link=self.station.link_state,
         )
+        now = time.monotonic()
+        if self.on_status is not None and (now - self._last_status >= STATUS_INTERVAL_S or self.state != self._status_state):
+            self._last_status, self._status_state = now, self.state
+            self.on_status(self.status())
 
     def _start_metadata(self) -> dict[str, str]:
         c = self.config

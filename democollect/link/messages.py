@@ -394,7 +394,7 @@ Message = HeadsetFrame | StationUpdate
 
 def pose_to_dict(p: Pose) -> dict[str, list[float]]:
     """{"position": [x, y, z], "orientation": [x, y, z, w]}."""
-    return {"position": [float(v) for v in p.position], "orientation": [float(v) for v in p.orientation]}
+    return {"position": p.position.tolist(), "orientation": p.orientation.tolist()}
 
 
 def pose_from_dict(d: dict[str, Any]) -> Pose:
