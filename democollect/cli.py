@@ -6,27 +6,63 @@ an optional extra (lerobot) is only needed by the command that uses it.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import click
 
 from democollect import __version__
+from democollect.errors import DemocollectError, user_message
+
+if TYPE_CHECKING:
+    from democollect.recipes import Recipe
+
+
+class _Cli(click.Group):
+    """The command group: every command runs under its error handler.
+
+    An error meant for the user (see errors.user_message) is printed as `error: MESSAGE`
+    on stderr with exit status 1; click's usage errors keep their status 2; anything
+    else is a bug and keeps its traceback.
+    """
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except (DemocollectError, OSError) as err:
+            message = user_message(err)
+            if message is None:
+                raise
+            click.echo(f"error: {message}", err=True)
+            ctx.exit(1)
 
 
 def _echo_json(data: object) -> None:
     click.echo(json.dumps(data, indent=2, default=str))
 
 
-def _recipe(task: str):
-    from democollect.recipes import RecipeError, load_recipe
+def _recipe_dirs_option(f: Callable[..., Any]) -> Callable[..., Any]:
+    return click.option("--recipes", "recipe_dirs", multiple=True,
+                        type=click.Path(exists=True, file_okay=False, path_type=Path),
+                        help="a folder of recipes, searched before the others (repeatable)")(f)
 
-    try:
-        return load_recipe(task)
-    except RecipeError as err:
-        raise click.ClickException(str(err)) from None
+
+def _recipe_options(f: Callable[..., Any]) -> Callable[..., Any]:
+    """--task (alias --recipe) and --recipes; the command gets the loaded `recipe` instead."""
+
+    @functools.wraps(f)
+    def wrapper(*args: Any, task: str, recipe_dirs: tuple[Path, ...], **kwargs: Any) -> Any:
+        from democollect.recipes import load_recipe
+
+        return f(*args, recipe=load_recipe(task, extra_dirs=recipe_dirs), **kwargs)
+
+    return click.option("--task", "--recipe", "task", default="stack_blocks", show_default=True,
+                        help="task name, or path to a recipe YAML file")(_recipe_dirs_option(wrapper))
 
 
 def _table(title: str, rows: list[tuple[str, object]]) -> None:
@@ -38,7 +74,7 @@ def _table(title: str, rows: list[tuple[str, object]]) -> None:
         click.echo(f"  {k:<{width}}  {v}")
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=_Cli, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="democollect")
 def main() -> None:
     """Record robot demonstrations collected by VR teleoperation.
@@ -53,18 +89,17 @@ def main() -> None:
 
 
 @main.command("sim")
-@click.option("--task", default="stack_blocks", show_default=True, help="recipe name or YAML path")
+@_recipe_options
 @click.option("--operator", default="scripted", show_default=True)
 @click.option("--episodes", default=20, show_default=True, type=click.IntRange(min=1))
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--rate", "rate_hz", default=None, type=float, help="operator rate (Hz); default the recipe's headset rate")
 @click.option("--json", "as_json", is_flag=True, help="print one JSON object")
-def sim_cmd(task: str, operator: str, episodes: int, seed: int, rate_hz: float | None, as_json: bool) -> None:
+def sim_cmd(recipe: Recipe, operator: str, episodes: int, seed: int, rate_hz: float | None, as_json: bool) -> None:
     """Run a scripted operator straight on the sim (no link, not real time)."""
     from democollect.sim.run_operator import run_operator_in_sim
 
-    _recipe(task)
-    result = run_operator_in_sim(task, operator, episodes, seed, rate_hz=rate_hz)
+    result = run_operator_in_sim(recipe, operator, episodes, seed, rate_hz=rate_hz)
     if as_json:
         _echo_json(result)
         return
@@ -83,8 +118,18 @@ def _station_options(f):
     f = click.option("--operator", default=None, help="simulated headset's operator (default scripted)")(f)
     f = click.option("--headset", type=click.Choice(["udp", "sim"]), default="udp", show_default=True,
                      help="udp: wait for a real headset; sim: a simulated headset in-process")(f)
-    f = click.option("--task", default="stack_blocks", show_default=True, help="recipe name or YAML path")(f)
-    return f
+    return _recipe_options(f)
+
+
+def _listening(host: str) -> Callable[[tuple[str, int]], None]:
+    """What to print once the station waits for a real headset."""
+
+    def say(address: tuple[str, int]) -> None:
+        port = address[1]
+        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}",
+                   err=True)
+
+    return say
 
 
 @main.command("teleop")
@@ -92,15 +137,13 @@ def _station_options(f):
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(task, headset, operator, seed, port, host, duration, episodes, as_json) -> None:
+def teleop_cmd(recipe, headset, operator, seed, port, host, duration, episodes, as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
-    recipe = _recipe(task)
-    if headset == "udp":
-        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}", err=True)
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
-                        duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo)
+                        duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
+                        on_listening=_listening(host))
     if as_json:
         _echo_json(result)
     else:
@@ -110,24 +153,22 @@ def teleop_cmd(task, headset, operator, seed, port, host, duration, episodes, as
 @main.command("record")
 @_station_options
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="episodes to keep (default: until quit)")
-@click.option("--out", "out_dir", default="recordings", show_default=True, type=click.Path(path_type=Path))
+@click.option("--out", "out_dir", default="recordings", show_default=True,
+              type=click.Path(file_okay=False, path_type=Path), help="recordings folder (made if missing)")
 @click.option("--time-limit", default=None, type=float, help="episode time limit (s); default the recipe's")
 @click.option("--reset-time", default=None, type=float, help="pause between episodes (s); default the recipe's")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(task, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, as_json) -> None:
+def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.status_view import StatusView
 
-    recipe = _recipe(task)
-    if headset == "udp":
-        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}", err=True)
     view = StatusView(enabled=not as_json, interactive=headset == "udp")
     with view:
         summary = run_record(
             recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
             host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit, reset_time_s=reset_time,
-            on_event=view.event, on_status=view.update, on_manager=view.attach,
+            on_event=view.event, on_status=view.update, on_manager=view.attach, on_listening=_listening(host),
         )
     result = {
         "episodes": [
@@ -145,22 +186,21 @@ def record_cmd(task, headset, operator, seed, port, host, episodes, out_dir, tim
         if not result["episodes"]:
             click.echo("no episodes recorded")
     if summary.error:
-        raise click.ClickException(summary.error)
+        raise DemocollectError(summary.error)
 
 
 @main.command("headset")
 @click.option("--station", "station_addr", required=True, help="HOST:PORT of the station")
-@click.option("--task", default="stack_blocks", show_default=True)
+@_recipe_options
 @click.option("--operator", default="scripted", show_default=True)
 @click.option("--rate", "rate_hz", default=None, type=float, help="frame rate (Hz); default the recipe's headset rate")
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until the station says done)")
 @click.option("--json", "as_json", is_flag=True)
-def headset_cmd(station_addr, task, operator, rate_hz, seed, duration, as_json) -> None:
+def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, as_json) -> None:
     """A simulated headset: a scripted operator talking to a station over UDP."""
     from democollect.operators.sim_headset import SimulatedHeadset
 
-    recipe = _recipe(task)
     host, _, port = station_addr.rpartition(":")
     if not host or not port.isdigit():
         raise click.BadParameter("expected HOST:PORT", param_hint="--station")
@@ -183,6 +223,8 @@ def inspect_cmd(path: Path, as_json: bool) -> None:
     from democollect.episodes.inspect import inspect_dir, inspect_file
 
     info = inspect_dir(path) if path.is_dir() else inspect_file(path)
+    if path.is_dir() and not info["episodes"]:
+        raise DemocollectError(f"no recordings (*.mcap) found in {path}")
     if as_json:
         _echo_json(info)
         return
@@ -211,12 +253,15 @@ def inspect_cmd(path: Path, as_json: bool) -> None:
 @click.option("--json", "as_json", is_flag=True)
 def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) -> None:
     """Write a complete MCAP from an unfinished one (after a crash or kill -9)."""
+    from democollect.episodes.inspect import require_democollect
     from democollect.episodes.recover import recover
 
+    if require_democollect(path) is None:
+        raise DemocollectError(f"{path} holds no MCAP records (the recorder stopped before writing any): nothing to recover")
     try:
         summary = recover(path, out, overwrite=overwrite)
-    except (ValueError, FileExistsError, OSError) as err:
-        raise click.ClickException(str(err)) from None
+    except ValueError as err:  # e.g. --out naming the source
+        raise DemocollectError(str(err)) from None
     data = summary.to_dict() if hasattr(summary, "to_dict") else vars(summary)
     if as_json:
         _echo_json(data)
@@ -238,24 +283,22 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
 def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_json) -> None:
     """Export recorded episodes as a LeRobot dataset."""
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
-    from democollect.export.lerobot_export import ExportError, export_lerobot
+    from democollect.export.lerobot_export import export_lerobot
 
     bar = None
     if not as_json:
         from rich.progress import Progress
 
         bar = Progress(transient=True)
-    try:
-        if bar is not None:
-            with bar:
-                task_id = bar.add_task("exporting", total=None)
-                summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                         keep_gappy=keep_gappy,
-                                         progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
-        else:
-            summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite, keep_gappy=keep_gappy)
-    except ExportError as err:
-        raise click.ClickException(str(err)) from None
+    _check_export_inputs(inputs)  # fails in a second, before lerobot is imported
+    if bar is not None:
+        with bar:
+            task_id = bar.add_task("exporting", total=None)
+            summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
+                                     keep_gappy=keep_gappy,
+                                     progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
+    else:
+        summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite, keep_gappy=keep_gappy)
     data = summary.to_dict()
     if as_json:
         _echo_json(data)
@@ -268,6 +311,22 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
         click.echo(f"  skipped {s['path']}: {s['reason']}")
 
 
+def _check_export_inputs(inputs: tuple[Path, ...]) -> None:
+    """DemocollectError when none of the inputs is a complete democollect recording."""
+    from democollect.episodes.inspect import recording_problem
+    from democollect.export.lerobot_export import find_recordings
+
+    files = find_recordings(inputs)
+    if not files:
+        raise DemocollectError(f"no recordings (*.mcap) found in {', '.join(map(str, inputs))}")
+    problems = [recording_problem(f) for f in files]
+    if all(problems):
+        if len(problems) == 1:
+            raise DemocollectError(f"nothing to export: {problems[0]}")
+        raise DemocollectError(f"nothing to export: none of the {len(files)} recordings can be read"
+                               + "".join(f"\n  {p}" for p in problems[:20]))
+
+
 @main.command("replay")
 @click.argument("path", required=False, type=click.Path(exists=True, dir_okay=False, path_type=Path))
 @click.option("--dataset", default=None, type=click.Path(exists=True, file_okay=False, path_type=Path))
@@ -277,14 +336,11 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
 @click.option("--json", "as_json", is_flag=True)
 def replay_cmd(path, dataset, episode, speed, video, as_json) -> None:
     """Replay a recorded episode (MCAP) or a dataset episode into the sim."""
-    from democollect.replay import ReplayError, replay_dataset, replay_mcap
+    from democollect.replay import replay_dataset, replay_mcap
 
     if (path is None) == (dataset is None):
         raise click.UsageError("give an MCAP FILE or --dataset DIR")
-    try:
-        result = replay_mcap(path, speed=speed, video=video) if path else replay_dataset(dataset, episode, speed=speed, video=video)
-    except ReplayError as err:
-        raise click.ClickException(str(err)) from None
+    result = replay_mcap(path, speed=speed, video=video) if path else replay_dataset(dataset, episode, speed=speed, video=video)
     if as_json:
         _echo_json(result)
     else:
@@ -296,14 +352,36 @@ def replay_cmd(path, dataset, episode, speed, video, as_json) -> None:
 @click.option("--out", default=None, type=click.Path(path_type=Path), help="PNG file (default FILE.png)")
 def plot_cmd(path: Path, out: Path | None) -> None:
     """One figure of an episode: hand vs goal, gripper, object heights, wall hits, link gaps."""
-    from democollect.plot import PlotError, plot_episode
+    from democollect.plot import plot_episode
 
     out = out or path.with_suffix(".png")
-    try:
-        plot_episode(path, out)
-    except PlotError as err:
-        raise click.ClickException(str(err)) from None
+    plot_episode(path, out)
     click.echo(str(out))
+
+
+@main.command("recipes")
+@_recipe_dirs_option
+@click.option("--json", "as_json", is_flag=True)
+def recipes_cmd(recipe_dirs: tuple[Path, ...], as_json: bool) -> None:
+    """List the tasks --task can name: each one's recipe file and where it was found."""
+    from democollect.recipes import RECIPES_ENV, available_recipes, recipe_search_path
+
+    found = available_recipes(recipe_dirs)
+    if as_json:
+        _echo_json({
+            "recipes": [{"name": r.name, "path": str(r.path), "origin": r.origin} for r in found],
+            "search_path": [{"path": str(d), "origin": o} for d, o in recipe_search_path(recipe_dirs)],
+        })
+        return
+    if not found:
+        click.echo("no recipes found")
+        return
+    name_w = max(len(r.name) for r in found)
+    origin_w = max(len(r.origin) for r in found)
+    click.echo(f"{'task':<{name_w}}  {'origin':<{origin_w}}  file")
+    for r in found:
+        click.echo(f"{r.name:<{name_w}}  {r.origin:<{origin_w}}  {r.path}")
+    click.echo(f"search order: --recipes DIR, ${RECIPES_ENV}, built-in; first match wins")
 
 
 # --- bench ---------------------------------------------------------------------------------
@@ -322,14 +400,14 @@ def _bench_out(title: str, result: dict, as_json: bool) -> None:
 
 
 @bench.command("sim")
-@click.option("--task", default="stack_blocks", show_default=True)
+@_recipe_options
 @click.option("--seconds", default=5.0, show_default=True, type=float, help="wall time to measure")
 @click.option("--json", "as_json", is_flag=True)
-def bench_sim_cmd(task: str, seconds: float, as_json: bool) -> None:
+def bench_sim_cmd(recipe: Recipe, seconds: float, as_json: bool) -> None:
     """Physics steps per second and real-time factor, headless."""
     from democollect.bench.sim_bench import bench_sim
 
-    _bench_out("bench sim", bench_sim(task=task, seconds=seconds), as_json)
+    _bench_out("bench sim", bench_sim(task=recipe, seconds=seconds), as_json)
 
 
 @bench.command("latency")
@@ -344,8 +422,8 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
 
     try:
         result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood)
-    except ValueError as err:
-        raise click.ClickException(str(err)) from None
+    except ValueError as err:  # a bad figure given on the command line
+        raise DemocollectError(str(err)) from None
     _bench_out("bench latency", result, as_json)
 
 

@@ -25,6 +25,7 @@ from democollect.episodes.channels import (
     SAFETY_DECISION,
 )
 from democollect.episodes.reader import Episode, NotRecordingError, UnfinishedRecordingError, read_episode
+from democollect.errors import DemocollectError
 from democollect.recipes import RecipeError, recipe_from_yaml
 
 WALL_OUTCOMES = frozenset({"rejected_wall", "clamped"})
@@ -36,7 +37,7 @@ AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
 LEGEND = {"loc": "upper left", "bbox_to_anchor": (1.005, 1.0), "fontsize": 8, "frameon": False}  # outside, right
 
 
-class PlotError(ValueError):
+class PlotError(DemocollectError, ValueError):
     """The episode cannot be plotted (unreadable file, nothing recorded to show)."""
 
 

@@ -2,10 +2,18 @@
 
 A bad recipe fails at load with `RecipeError`, whose message names the file, the field
 (as a dotted path such as `objects.0.color.3`) and what is wrong.
+
+A task name is looked up in the folders given by the caller (`--recipes DIR`), then in
+those of the `DEMOCOLLECT_RECIPES` environment variable (separated like PATH), then in the
+recipes that ship with democollect; the first folder that has `<name>.yaml` wins. A path
+to a YAML file works from anywhere.
 """
 
 from __future__ import annotations
 
+import os
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -13,9 +21,12 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from democollect.errors import DemocollectError
 from democollect.geometry import Pose
+from democollect.resources import recipes_dir
 
-RECIPES_DIR = Path(__file__).resolve().parent.parent / "recipes"
+RECIPES_DIR = recipes_dir()  # the recipes shipped with democollect
+RECIPES_ENV = "DEMOCOLLECT_RECIPES"
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Quat = Annotated[list[float], Field(min_length=4, max_length=4)]
@@ -23,7 +34,7 @@ Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
 
 
-class RecipeError(ValueError):
+class RecipeError(DemocollectError, ValueError):
     """A recipe that cannot be used; the message names file, field and problem."""
 
 
@@ -348,12 +359,61 @@ def recipe_from_yaml(text: str, source: str = "<recipe>") -> Recipe:
     return parse_recipe(data, source)
 
 
-def load_recipe(name_or_path: str | Path) -> Recipe:
-    """Load a recipe by task name (recipes/<name>.yaml) or by path."""
-    path = Path(name_or_path)
-    if not path.suffix:
-        path = RECIPES_DIR / f"{name_or_path}.yaml"
-    if not path.is_file():
-        known = sorted(p.stem for p in RECIPES_DIR.glob("*.yaml"))
-        raise RecipeError(f"{path}: no such recipe (known tasks: {', '.join(known)})")
-    return recipe_from_yaml(path.read_text(), str(path))
+@dataclass(frozen=True)
+class RecipeLocation:
+    """A recipe file found on the search path, and which part of the path gave it."""
+
+    name: str
+    path: Path
+    origin: str  # "--recipes", "$DEMOCOLLECT_RECIPES" or "built-in"
+
+
+def recipe_search_path(extra_dirs: Iterable[str | Path] = ()) -> list[tuple[Path, str]]:
+    """The folders searched for task names, first match wins, each with its origin."""
+    dirs: list[tuple[Path, str]] = [(Path(d), "--recipes") for d in extra_dirs]
+    env = os.environ.get(RECIPES_ENV, "")
+    dirs += [(Path(d), f"${RECIPES_ENV}") for d in env.split(os.pathsep) if d]
+    dirs.append((RECIPES_DIR, "built-in"))
+    return dirs
+
+
+def available_recipes(extra_dirs: Iterable[str | Path] = ()) -> list[RecipeLocation]:
+    """Every task name on the search path (the first file of each name), sorted by name."""
+    found: dict[str, RecipeLocation] = {}
+    for folder, origin in recipe_search_path(extra_dirs):
+        if not folder.is_dir():
+            continue
+        for path in sorted([*folder.glob("*.yaml"), *folder.glob("*.yml")]):
+            found.setdefault(path.stem, RecipeLocation(path.stem, path, origin))
+    return sorted(found.values(), key=lambda r: r.name)
+
+
+def _looks_like_path(name: str) -> bool:
+    return name.endswith((".yaml", ".yml")) or os.sep in name or "/" in name
+
+
+def find_recipe(name_or_path: str | Path, extra_dirs: Sequence[str | Path] = ()) -> Path:
+    """The file for a task name (searched) or a path (taken as given); raises RecipeError."""
+    text = str(name_or_path)
+    if isinstance(name_or_path, Path) or _looks_like_path(text):
+        path = Path(text).expanduser()
+        if not path.is_file():
+            raise RecipeError(f"{path}: no such recipe file")
+        return path
+    for folder, _origin in recipe_search_path(extra_dirs):
+        for suffix in (".yaml", ".yml"):
+            path = folder / f"{text}{suffix}"
+            if path.is_file():
+                return path
+    known = ", ".join(r.name for r in available_recipes(extra_dirs)) or "none"
+    raise RecipeError(f"no recipe named {text!r} (known tasks: {known}; or pass a path to a YAML file)")
+
+
+def load_recipe(name_or_path: str | Path, extra_dirs: Sequence[str | Path] = ()) -> Recipe:
+    """Load a recipe by task name (searched, see the module docstring) or by path."""
+    path = find_recipe(name_or_path, extra_dirs)
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as err:
+        raise RecipeError(f"{path}: cannot read recipe: {err}") from None
+    return recipe_from_yaml(text, str(path))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sys
 import threading
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Callable, Iterator
 
@@ -21,14 +21,16 @@ from democollect.teleop import TeleopStation
 
 @contextmanager
 def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = 8001) -> Iterator[TeleopStation]:
-    """A ready station on a bound UDP endpoint; closes everything on exit."""
-    rig = make_rig(recipe, seed=seed)
-    endpoint = StationEndpoint(host=host, port=port)
-    try:
+    """A ready station on a bound UDP endpoint; closes everything on exit.
+
+    The port is bound first: a port in use fails at once, before hardware is set up.
+    """
+    with ExitStack() as stack:
+        endpoint = StationEndpoint(host=host, port=port)
+        stack.callback(endpoint.close)
+        rig = make_rig(recipe, seed=seed)
+        stack.callback(rig.close)
         yield TeleopStation(rig, endpoint)
-    finally:
-        endpoint.close()
-        rig.close()
 
 
 @contextmanager
@@ -61,12 +63,18 @@ def _session(
     on_status: Callable[[dict], None] | None = None,
     on_manager: Callable[[EpisodeManager], None] | None = None,
     should_stop: Callable[[], bool] | None = None,
+    on_listening: Callable[[tuple[str, int]], None] | None = None,
 ) -> tuple[SessionSummary, dict]:
-    """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures."""
+    """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures.
+
+    `on_listening` is called with the bound (host, port) once the station waits for a real headset.
+    """
     sim_headset = config.headset == "sim"
     if sim_headset:
         host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
     with open_station(recipe, seed=config.seed, host=host, port=port) as station:
+        if on_listening is not None and not sim_headset:
+            on_listening(station.endpoint.address)
         manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
         if on_manager is not None:
             on_manager(manager)
@@ -103,13 +111,14 @@ def run_record(
     on_event: Callable[[str], None] | None = None,
     on_status: Callable[[dict], None] | None = None,
     on_manager: Callable[[EpisodeManager], None] | None = None,
+    on_listening: Callable[[tuple[str, int]], None] | None = None,
 ) -> SessionSummary:
     """Record episodes to MCAP files in out_dir/<task>/."""
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
         auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True,
     )
-    summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager)
+    summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening)
     return summary
 
 
@@ -123,6 +132,7 @@ def run_teleop(
     duration_s: float | None = None,
     episodes: int | None = None,
     on_event: Callable[[str], None] | None = None,
+    on_listening: Callable[[tuple[str, int]], None] | None = None,
 ) -> dict:
     """Run the loop without recording; with a simulated headset, count episode successes."""
     import time
@@ -133,7 +143,7 @@ def run_teleop(
         auto_start=headset == "sim", record=False,
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
-    summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop)
+    summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening)
     kept = summary.kept
     successes = sum(1 for e in kept if e.label == "success")
     return {

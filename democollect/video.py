@@ -16,11 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
+from democollect.errors import DemocollectError
+
 PREFERRED_CODECS = ("libx264", "mpeg4")
 PIX_FMT = "yuv420p"
 
 
-class VideoError(RuntimeError):
+class VideoError(DemocollectError, RuntimeError):
     """The video cannot be written or read."""
 
 

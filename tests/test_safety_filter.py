@@ -242,7 +242,7 @@ def test_decisions_are_plain_json() -> None:
         data = json.loads(json.dumps(d.to_dict(), allow_nan=False))
         keys = {"t_s", "seq", "outcome", "reason", "goal_pose", "command_pose", "violating_vertices", "violated_walls"}
         assert set(data) >= keys
-        assert len(data["command_pose"]) == 7
+        assert len(data["command_pose"]["position"]) == 3 and len(data["command_pose"]["orientation"]) == 4
     assert decisions[0].to_dict()["violated_walls"] == [1]
 
 

@@ -12,13 +12,14 @@ from __future__ import annotations
 import base64
 import re
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 import orjson
 
-SCHEMA_DIR = Path(__file__).resolve().parent.parent.parent / "schemas" / "mcap"
+from democollect.resources import schemas_dir
+
+SCHEMA_DIR = schemas_dir() / "mcap"
 
 MESSAGE_ENCODING = "json"
 SCHEMA_ENCODING = "jsonschema"

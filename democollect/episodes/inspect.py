@@ -2,12 +2,14 @@
 
 A file: task, label, duration, and per topic the message count, rate and largest gap.
 An unfinished file (no footer) is still counted, from its intact records, and marked
-`complete: false` with a message pointing at `democollect recover`.
+`complete: false` with a message pointing at `democollect recover`. An MCAP file that
+another program wrote (its header names another library) is not a recording.
 A directory: one row per recording found under it, and totals.
 """
 
 from __future__ import annotations
 
+import contextlib
 from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Any
@@ -26,6 +28,42 @@ from democollect.episodes.reader import (
     recovered_path,
 )
 from democollect.episodes.recover import Salvage
+
+LIBRARY_PREFIX = "democollect"  # what the recorder and `recover` write in the MCAP header's library field
+
+
+def mcap_library(path: str | Path) -> str | None:
+    """The library named in the file's MCAP header: the program that wrote it.
+
+    None when the file ends before the header (empty, or cut at once); raises
+    NotRecordingError if it is not an MCAP file.
+    """
+    salvage = Salvage(path)
+    with contextlib.closing(salvage.records()) as records:
+        next(records, None)  # reads the header, and at most one record after it
+    return salvage.header.library if salvage.header is not None else None
+
+
+def require_democollect(path: str | Path) -> str | None:
+    """mcap_library(path), or NotRecordingError if another program wrote the file."""
+    library = mcap_library(path)
+    if library is not None and not library.startswith(LIBRARY_PREFIX):
+        writer = f"by {library!r}" if library else "by a program that does not name itself"
+        raise NotRecordingError(f"{path} is an MCAP file written {writer}, not a democollect recording")
+    return library
+
+
+def recording_problem(path: str | Path) -> str | None:
+    """None if `path` is a complete democollect recording, else what is wrong with it, in one line."""
+    try:
+        require_democollect(path)
+        if not is_complete(path):
+            return str(UnfinishedRecordingError(path))
+    except NotRecordingError as e:
+        return str(e)
+    except OSError as e:
+        return f"{path}: cannot read: {e.strerror or e}"
+    return None
 
 
 def _channel_stats(times: list[int]) -> dict[str, Any]:
@@ -93,10 +131,12 @@ def inspect_file(path: str | Path) -> dict[str, Any]:
     plus path, bytes, messages, schemas (topic -> schema name), metadata (merged),
     start_time_ns, stop_time_ns, first_log_time_ns, last_log_time_ns, recovered (written
     by `recover`), recovery (its record, or None) and message (None, or what is wrong and
-    what to do). Raises NotRecordingError if the file is not an MCAP file.
+    what to do). Raises NotRecordingError if the file is not an MCAP file, or is one that
+    another program wrote.
     """
     path = Path(path)
     complete = is_complete(path)
+    require_democollect(path)
     message = None
     if complete:
         try:
@@ -150,6 +190,7 @@ def _row(path: Path, root: Path) -> dict[str, Any]:
                            "recovered_copy": None, "message": None}
     try:
         complete = is_complete(path)
+        require_democollect(path)
         if complete:
             with open(path, "rb") as f:
                 reader = make_reader(f)

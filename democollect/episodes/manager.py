@@ -21,6 +21,7 @@ from typing import Callable
 from democollect import __version__, streams
 from democollect.episodes import channels as ch
 from democollect.episodes.recorder import Recorder, RecordingSummary
+from democollect.errors import DemocollectError
 from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus, LinkState
 from democollect.teleop import TeleopStation
 
@@ -70,7 +71,7 @@ class SessionSummary:
         return [e for e in self.episodes if e.label in ("success", "failure")]
 
 
-class RecordingFailed(RuntimeError):
+class RecordingFailed(DemocollectError, RuntimeError):
     """The recorder could not write (disk full, I/O error)."""
 
 

@@ -16,17 +16,18 @@ from typing import Any, NamedTuple
 from mcap.reader import make_reader
 
 from democollect.episodes.channels import EPISODE_METADATA, MESSAGE_ENCODING, RECOVERY_METADATA, decode_message
+from democollect.errors import DemocollectError
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 _FOOTER_OPCODE = 0x02
 _FOOTER_RECORD_SIZE = 1 + 8 + 8 + 8 + 4  # opcode, length, summary_start, summary_offset_start, crc
 
 
-class NotRecordingError(ValueError):
+class NotRecordingError(DemocollectError, ValueError):
     """A file that is not an MCAP recording at all."""
 
 
-class UnfinishedRecordingError(ValueError):
+class UnfinishedRecordingError(DemocollectError, ValueError):
     """A recording without its MCAP footer: it must be recovered before it is read."""
 
     def __init__(self, path: str | Path) -> None:

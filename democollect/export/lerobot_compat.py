@@ -1,87 +1,52 @@
-"""The few places where the export adapts LeRobot 0.6's dataset writer. Imported lazily.
+"""How the export drives LeRobot's dataset writer: versions, and a quiet terminal. Imported lazily.
 
-The dataset is still written by LeRobot's own `LeRobotDataset.create` / `add_frame` /
-`save_episode` / `finalize`; this module only:
+The dataset is written by LeRobot's own public API (`LeRobotDataset.create` / `add_frame`
+/ `save_episode` / `finalize`), with `streaming_encoding=True` and
+`encoder_drop_on_full=False` (LeRobot >= 0.7): frames go straight to the video encoder and
+the feeder waits for room instead of dropping a frame, which would desynchronise video
+and data in an offline export.
 
-- streams video frames straight to the encoder (LeRobot's `streaming_encoding`, which
-  skips writing, re-reading and re-decoding a PNG per frame) with back-pressure instead
-  of LeRobot's drop-when-busy queue: a recorder may drop a frame it cannot keep up with, an offline
-  export must not (it would desynchronise video and data);
-- skips `embed_images` when the dataset has no image-typed column: datasets' per-row
-  `map` that it runs is a no-op then but costs ~2.5 ms a frame, more than everything
-  else in a state-only export;
-- keeps the Hugging Face progress bars and FFmpeg's encoder chatter off the terminal
-  (LeRobot re-installs FFmpeg's printing log callback after each video), since nothing
-  below the CLI prints.
+This module checks that the installed LeRobot is a supported release and keeps the
+Hugging Face progress bars and FFmpeg's encoder chatter off the terminal (LeRobot
+re-installs FFmpeg's printing log callback after each video), since nothing below the
+CLI prints. Everything is undone when the `quiet_writer` context exits.
 
-Everything is undone when the `quiet_fast_writer` context exits.
+It does not patch LeRobot: `bench export` showed that skipping the no-op `embed_images`
+pass of a state-only dataset is not needed for the export's speed targets on 0.7
+(docs/export.md has the figures).
 """
 
 from __future__ import annotations
 
 import contextlib
 import ctypes
-import functools
 import glob
 import os
-import queue
 from collections.abc import Iterator
 from typing import Any
 
 _AV_LOG_ERROR = 16
-ENCODER_STALL_S = 120.0  # LeRobot's own limit for an encoder thread to finish an episode
+SUPPORTED = ((0, 7), (0, 8))  # [lowest, first unsupported) (major, minor) of LeRobot
 
 
-@functools.cache
-def dataset_class() -> type:
-    """A LeRobotDataset whose streaming video encoder never drops frames."""
-    from lerobot.datasets.lerobot_dataset import LeRobotDataset
-    from lerobot.datasets.video_utils import StreamingVideoEncoder
+def lerobot_version() -> tuple[int, int]:
+    """The installed LeRobot's (major, minor)."""
+    from importlib.metadata import version
 
-    class BlockingStreamingEncoder(StreamingVideoEncoder):
-        """StreamingVideoEncoder.feed_frame, but waiting for room in the queue instead of dropping."""
-
-        def feed_frame(self, video_key: str, image: Any) -> None:
-            frame_queue = self._frame_queues.get(video_key) if self._episode_active else None
-            if frame_queue is None:
-                return super().feed_frame(video_key, image)
-            frame = image.copy()
-            waited = 0.0
-            while True:
-                thread = self._threads[video_key]
-                if not thread.is_alive():
-                    return super().feed_frame(video_key, image)  # raises with the thread's error
-                try:
-                    frame_queue.put(frame, timeout=0.5)
-                    return
-                except queue.Full:
-                    waited += 0.5
-                    if waited >= ENCODER_STALL_S:
-                        raise RuntimeError(f"the {video_key} video encoder took no frame for {waited:.0f} s") from None
-
-    class ExportDataset(LeRobotDataset):
-        @staticmethod
-        def _build_streaming_encoder(fps, rgb_encoder, depth_encoder, encoder_queue_maxsize, encoder_threads):
-            return BlockingStreamingEncoder(
-                fps=fps,
-                rgb_encoder=rgb_encoder,
-                depth_encoder=depth_encoder,
-                queue_maxsize=encoder_queue_maxsize,
-                encoder_threads=encoder_threads,
-            )
-
-    return ExportDataset
+    parts = version("lerobot").split(".")
+    return int(parts[0]), int("".join(ch for ch in parts[1] if ch.isdigit()) or 0)
 
 
-def _embed_only_if_needed(original: Any) -> Any:
-    from datasets.features.features import require_storage_embed
-
-    def embed_images(dataset: Any) -> Any:
-        if not any(require_storage_embed(f) for f in dataset.features.values()):
-            return dataset  # nothing to embed: embed_table_storage would return every column unchanged
-        return original(dataset)
-
-    return embed_images
+def unsupported_lerobot() -> str | None:
+    """Why the installed LeRobot cannot be used, or None when it is a supported release."""
+    low, high = SUPPORTED
+    have = lerobot_version()
+    if low <= have < high:
+        return None
+    return (
+        f"lerobot {have[0]}.{have[1]} is installed; the exporter supports lerobot "
+        f">={low[0]}.{low[1]},<{high[0]}.{high[1]}: pip install 'democollect[lerobot]'"
+    )
 
 
 def _libavutil() -> Any | None:
@@ -101,15 +66,12 @@ def _libavutil() -> Any | None:
 
 
 @contextlib.contextmanager
-def quiet_fast_writer() -> Iterator[None]:
-    """While exporting: skip the no-op embed pass, hide progress bars and FFmpeg's info logs."""
+def quiet_writer() -> Iterator[None]:
+    """While exporting: hide Hugging Face progress bars and FFmpeg's info logs."""
     import av.logging
     import datasets
-    from lerobot.datasets import dataset_writer
 
     pyav_level = av.logging.get_level()
-    original_embed = dataset_writer.embed_images
-    dataset_writer.embed_images = _embed_only_if_needed(original_embed)
     bars = datasets.is_progress_bar_enabled()
     datasets.disable_progress_bars()
     avutil = _libavutil()
@@ -120,7 +82,6 @@ def quiet_fast_writer() -> Iterator[None]:
     try:
         yield
     finally:
-        dataset_writer.embed_images = original_embed
         if bars:
             datasets.enable_progress_bars()
         if avutil is not None and av_level is not None:

@@ -24,6 +24,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from democollect.errors import DemocollectError
 from democollect.episodes.channels import EPISODE_EVENT, OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, camera_image_topic
 from democollect.episodes.reader import Episode, NotRecordingError, UnfinishedRecordingError, read_metadata
 from democollect.export.episode_frames import (
@@ -50,7 +51,7 @@ STREAM_QUEUE_FRAMES = 60
 LEROBOT_MISSING = "the LeRobot exporter needs lerobot: pip install 'democollect[lerobot]'"
 
 
-class ExportError(RuntimeError):
+class ExportError(DemocollectError, RuntimeError):
     """The export cannot go ahead or failed; nothing was left at the output path.
 
     `summary` is set when episodes were examined (e.g. none of them could be exported).
@@ -156,6 +157,11 @@ def require_lerobot() -> None:
         import lerobot.datasets.lerobot_dataset  # noqa: F401
     except ImportError as e:
         raise ExportError(f"{LEROBOT_MISSING} ({e})") from None
+    from democollect.export.lerobot_compat import unsupported_lerobot
+
+    problem = unsupported_lerobot()
+    if problem is not None:
+        raise ExportError(problem)
 
 
 def _label_of(path: Path, metadata: dict[str, str]) -> str | None:
@@ -191,10 +197,10 @@ class _Dataset:
     def open(self, layout: ExportLayout) -> None:
         from lerobot.configs import RGBEncoderConfig
 
-        from democollect.export.lerobot_compat import dataset_class
+        from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
         encoder = RGBEncoderConfig(vcodec=self.video_codec) if layout.cameras else None
-        self.ds = dataset_class().create(
+        self.ds = LeRobotDataset.create(
             repo_id=self.repo_id,
             fps=self.fps,
             features=layout.features(),
@@ -204,9 +210,11 @@ class _Dataset:
             video_backend="pyav",
             rgb_encoder=encoder,
             # Frames go straight to the encoder thread (no PNG round trip); the queue
-            # only smooths the hand-over, the feeder waits when it is full.
+            # only smooths the hand-over, the feeder waits when it is full: an offline
+            # export must not drop a frame.
             streaming_encoding=bool(layout.cameras),
             encoder_queue_maxsize=STREAM_QUEUE_FRAMES,
+            encoder_drop_on_full=False,
         )
         self.layout = layout
 
@@ -319,10 +327,10 @@ def export_lerobot(
             recorded_seconds=dataset.frames / dataset.fps if dataset.fps else 0.0,
         )
 
-    from democollect.export.lerobot_compat import quiet_fast_writer
+    from democollect.export.lerobot_compat import quiet_writer
 
     try:
-        with quiet_fast_writer():
+        with quiet_writer():
             if progress is not None:
                 progress(ExportProgress(0, len(files), 0, None, False))
             for i, path in enumerate(files):

@@ -29,6 +29,7 @@ from typing import Any
 from democollect import __version__
 from democollect.episodes.channels import OBJECT_STATES, ROBOT_STATE
 from democollect.episodes.reader import Episode
+from democollect.errors import DemocollectError
 from democollect.recipes import Recipe
 
 FORMAT = "democollect.dataset/1"
@@ -36,7 +37,7 @@ SIDECAR_PATH = "meta/democollect.json"
 N_JOINTS = 7
 
 
-class SidecarError(ValueError):
+class SidecarError(DemocollectError, ValueError):
     """A meta/democollect.json that does not follow the format; the message names the field."""
 
 

@@ -12,12 +12,14 @@ Default ports as the reference app: the station listens on 8001, the headset on 
 
 from __future__ import annotations
 
+import errno
 import secrets
 import socket
 import time
 from collections.abc import Callable
 from typing import ClassVar, Generic, TypeVar
 
+from democollect.errors import DemocollectError
 from democollect.link.codec import TYPE_HEADSET_FRAME, TYPE_STATION_UPDATE, encode_datagrams
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.messages import HeadsetFrame, StationUpdate
@@ -32,6 +34,25 @@ _RECV_SIZE = 65535
 In = TypeVar("In", HeadsetFrame, StationUpdate)
 Out = TypeVar("Out", HeadsetFrame, StationUpdate)
 Address = tuple[str, int]
+
+
+class LinkBindError(DemocollectError, OSError):
+    """The link's UDP socket cannot be bound (port in use, no such local address ...)."""
+
+    @classmethod
+    def from_os_error(cls, e: OSError, host: str, port: int) -> "LinkBindError":
+        """The error for a failed bind of (host, port), keeping its errno."""
+        where = f"cannot bind the link to UDP {host}:{port}"
+        if e.errno == errno.EADDRINUSE:
+            text = (f"{where}: the port is already in use (another democollect station?); "
+                    "stop that program or choose another port with --port")
+        elif e.errno == errno.EADDRNOTAVAIL:
+            text = f"{where}: no network interface of this machine has that address; use one that does, or --host 0.0.0.0"
+        else:
+            text = f"{where}: {e.strerror or e}"
+        err = cls(text)
+        err.errno = e.errno
+        return err
 
 
 def new_session_id() -> int:
@@ -102,7 +123,7 @@ class LinkEndpoint(Generic[In, Out]):
             self._sock.bind((host, port))
         except OSError as e:
             self._sock.close()
-            raise OSError(e.errno, f"cannot bind the link to {host}:{port}: {e.strerror}") from None
+            raise LinkBindError.from_os_error(e, host, port) from None
 
     # ------------------------------------------------------------ properties
 

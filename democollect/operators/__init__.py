@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from democollect.errors import DemocollectError
 from democollect.operators.base import Operator, OperatorAction, OperatorObservation
 from democollect.operators.scripted import ScriptedOperator
 from democollect.operators.wander import WanderOperator
@@ -18,12 +19,16 @@ OPERATORS: dict[str, Callable[[Recipe, int], Operator]] = {
 }
 
 
+class UnknownOperatorError(DemocollectError, ValueError):
+    """No operator is registered under the name asked for."""
+
+
 def make_operator(name: str, recipe: Recipe, seed: int = 0) -> Operator:
     """The operator registered under `name`, for this recipe and seed."""
     try:
         factory = OPERATORS[name]
     except KeyError:
-        raise ValueError(f"unknown operator {name!r} (known: {', '.join(sorted(OPERATORS))})") from None
+        raise UnknownOperatorError(f"unknown operator {name!r} (known: {', '.join(sorted(OPERATORS))})") from None
     return factory(recipe, seed)
 
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from democollect.export.sidecar import SIDECAR_PATH, SidecarError, read_sidecar
 from democollect.geometry import Pose
-from democollect.recipes import RECIPES_DIR, Recipe, RecipeError, load_recipe, recipe_from_yaml
+from democollect.recipes import Recipe, RecipeError, available_recipes, load_recipe, recipe_from_yaml
 from democollect.replay.plan import Command, ReplayError, ReplayPlan, nominal_targets, pose_from_row
 
 STATE = "observation.state"
@@ -106,15 +106,15 @@ def _resolve_recipe(recipe: Any, side: dict[str, Any], task: str | None, root: P
             return recipe_from_yaml(side["recipe"], source=f"{root / SIDECAR_PATH}")
     except RecipeError as e:
         raise ReplayError(str(e)) from None
-    for path in sorted(RECIPES_DIR.glob("*.yaml")):
+    for location in available_recipes():
         try:
-            candidate = load_recipe(path)
+            candidate = load_recipe(location.path)
         except RecipeError:
             continue
         if task is not None and candidate.task.strip() == task.strip():
             return candidate
     raise ReplayError(
-        f"{root}: no recipe in {RECIPES_DIR} has the episode's task {task!r}; pass the recipe (recipe=NAME or PATH)"
+        f"{root}: no known recipe has the episode's task {task!r}; pass the recipe (recipe=NAME or PATH)"
     )
 
 

@@ -11,12 +11,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from democollect.errors import DemocollectError
 from democollect.geometry import Pose
 from democollect.recipes import Recipe
 from democollect.success import evaluate_conditions
 
 
-class ReplayError(ValueError):
+class ReplayError(DemocollectError, ValueError):
     """An episode that cannot be replayed; the message says which and why."""
 
 

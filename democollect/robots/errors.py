@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from democollect.errors import DemocollectError
 
-class BackendUnavailable(RuntimeError):
+
+class BackendUnavailable(DemocollectError, RuntimeError):
     """A backend's vendor library (FrankaPy, ROS, pyserial ...) is not installed here.
 
     Raised when the backend is built, never later; the message says what is missing and
@@ -11,5 +13,5 @@ class BackendUnavailable(RuntimeError):
     """
 
 
-class HardwareError(RuntimeError):
+class HardwareError(DemocollectError, RuntimeError):
     """A device answered wrongly or not at all (bad checksum, exception reply, timeout)."""

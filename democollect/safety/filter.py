@@ -60,8 +60,14 @@ def _json_float(x: float | None) -> float | None:
     return x if math.isfinite(x) else None
 
 
-def _pose_list(p: Pose | None) -> list[float | None] | None:
-    return None if p is None else [_json_float(v) for v in p.to_list()]
+def _pose_dict(p: Pose | None) -> dict[str, list[float]] | None:
+    """The recordings' pose object {"position": [3], "orientation": [4]}; None if absent or not finite."""
+    if p is None:
+        return None
+    values = [float(v) for v in p.to_list()]
+    if not all(map(math.isfinite, values)):
+        return None  # a rejected_invalid goal: no partial pose with nulls in it
+    return {"position": values[:3], "orientation": values[3:]}
 
 
 @dataclass
@@ -89,18 +95,22 @@ class SafetyDecision:
     target_width: float | None = None
 
     def to_dict(self) -> dict:
-        """Plain JSON-able values: poses as [x, y, z, qx, qy, qz, qw], non-finite numbers as None."""
+        """The /safety/decision message (schemas/mcap/democollect.SafetyDecision.json).
+
+        Poses as {"position": [x, y, z], "orientation": [x, y, z, w]} (None if not finite),
+        other non-finite numbers as None.
+        """
         return {
             "t_s": _json_float(self.t_s),
             "seq": int(self.seq),
             "outcome": self.outcome,
             "reason": self.reason,
             "state": self.state,
-            "goal_pose": _pose_list(self.goal_pose),
+            "goal_pose": _pose_dict(self.goal_pose),
             "goal_width": _json_float(self.goal_width),
-            "command_pose": _pose_list(self.command_pose),
+            "command_pose": _pose_dict(self.command_pose),
             "command_width": _json_float(self.command_width),
-            "target_pose": _pose_list(self.target_pose),
+            "target_pose": _pose_dict(self.target_pose),
             "target_width": _json_float(self.target_width),
             "violating_vertices": [[_json_float(v) for v in p] for p in self.violating_vertices],
             "violated_walls": [int(j) for j in self.violated_walls],

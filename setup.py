@@ -1,0 +1,14 @@
+"""Packaging beyond pyproject.toml: the top-level recipes/ and schemas/ folders, the single
+source of both, ship inside the wheel as democollect/bundled/recipes and .../schemas
+(read through democollect.resources)."""
+
+from setuptools import find_packages, setup
+
+BUNDLED = {"democollect.bundled.recipes": "recipes", "democollect.bundled.schemas": "schemas"}
+
+setup(
+    packages=find_packages(include=["democollect*"]) + list(BUNDLED),
+    package_dir=BUNDLED,
+    package_data={"democollect.bundled.recipes": ["*.yaml"], "democollect.bundled.schemas": ["*/*.json"]},
+    include_package_data=False,
+)
