@@ -15,6 +15,10 @@ export HF_DATASETS_OFFLINE := 1
 # installs exactly that, then democollect itself without resolving anything.
 LOCK := requirements.lock
 UV_VERSION := 0.13.15
+# The build tools are pinned too (they build democollect and pybullet).
+PIP_VERSION := 26.3.1
+SETUPTOOLS_VERSION := 84.2.1
+WHEEL_VERSION := 0.48.0
 
 .PHONY: setup demo test lock wheel-smoke clean
 
@@ -23,7 +27,7 @@ setup: $(STAMP)
 $(STAMP): pyproject.toml $(LOCK)
 	@test -n "$(PYTHON312)" || { echo "error: python3.12 not found (install it, or pass PYTHON312=/path/to/python3.12)"; exit 1; }
 	test -x $(PY) || $(PYTHON312) -m venv $(VENV)
-	$(PY) -m pip install --upgrade pip wheel setuptools
+	$(PY) -m pip install pip==$(PIP_VERSION) setuptools==$(SETUPTOOLS_VERSION) wheel==$(WHEEL_VERSION)
 	# pybullet has no 3.12 wheel: the first install compiles it (~6 min) and pip caches the wheel.
 	$(PY) -m pip install -r $(LOCK)
 	$(PY) -m pip install --no-deps -e .

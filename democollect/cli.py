@@ -18,6 +18,7 @@ import click
 
 from democollect import __version__
 from democollect.errors import DemocollectError, user_message
+from democollect.link.endpoint import STATION_PORT
 
 if TYPE_CHECKING:
     from democollect.recipes import Recipe
@@ -94,12 +95,15 @@ def main() -> None:
 @click.option("--episodes", default=20, show_default=True, type=click.IntRange(min=1))
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--rate", "rate_hz", default=None, type=float, help="operator rate (Hz); default the recipe's headset rate")
+@click.option("--out", "out_dir", default=None, type=click.Path(file_okay=False, path_type=Path),
+              help="also record each episode to OUT/<task>/ (sim-time MCAP files, as `record` writes)")
 @click.option("--json", "as_json", is_flag=True, help="print one JSON object")
-def sim_cmd(recipe: Recipe, operator: str, episodes: int, seed: int, rate_hz: float | None, as_json: bool) -> None:
-    """Run a scripted operator straight on the sim (no link, not real time)."""
-    from democollect.sim.run_operator import run_operator_in_sim
+def sim_cmd(recipe: Recipe, operator: str, episodes: int, seed: int, rate_hz: float | None, out_dir: Path | None,
+            as_json: bool) -> None:
+    """Run a simulated operator on the sim: the station core on the sim clock, as fast as possible."""
+    from democollect.session import run_sim
 
-    result = run_operator_in_sim(recipe, operator, episodes, seed, rate_hz=rate_hz)
+    result = run_sim(recipe, operator, episodes, seed, rate_hz=rate_hz, out_dir=out_dir)
     if as_json:
         _echo_json(result)
         return
@@ -113,7 +117,7 @@ def sim_cmd(recipe: Recipe, operator: str, episodes: int, seed: int, rate_hz: fl
 
 def _station_options(f):
     f = click.option("--host", default="0.0.0.0", show_default=True, help="address the station listens on")(f)
-    f = click.option("--port", default=8001, show_default=True, type=int, help="UDP port the station listens on")(f)
+    f = click.option("--port", default=STATION_PORT, show_default=True, type=int, help="UDP port the station listens on")(f)
     f = click.option("--seed", default=0, show_default=True, type=int)(f)
     f = click.option("--operator", default=None, help="simulated headset's operator (default scripted)")(f)
     f = click.option("--headset", type=click.Choice(["udp", "sim"]), default="udp", show_default=True,
@@ -161,7 +165,7 @@ def teleop_cmd(recipe, headset, operator, seed, port, host, duration, episodes, 
 def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
-    from democollect.status_view import StatusView
+    from democollect.session.status_view import StatusView
 
     view = StatusView(enabled=not as_json, interactive=headset == "udp")
     with view:

@@ -1,6 +1,6 @@
 """Poses, quaternions and frame changes.
 
-Conventions (see DESIGN.md): SI units, quaternions as (x, y, z, w), the station's
+Conventions: SI units, quaternions as (x, y, z, w), the station's
 world frame is right-handed with z up. The headset (Unity) frame is left-handed with
 y up; `world_to_unity` / `unity_to_world` are the one place that conversion lives.
 """

@@ -26,6 +26,7 @@ class Rig:
     cameras: CameraSource | None = None
     reset_scene: Callable[[int], None] | None = None
     success: Callable[[], bool] | None = None
+    success_details: Callable[[], list[str]] | None = None  # one line per success condition
     close_hooks: list[Callable[[], None]] = field(default_factory=list)
 
     def reset(self, seed: int) -> None:
@@ -39,10 +40,14 @@ class Rig:
             hook()
 
 
-def make_rig(recipe: Recipe, seed: int = 0) -> Rig:
-    """Build the rig the recipe's backend asks for."""
+def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False) -> Rig:
+    """Build the rig the recipe's backend asks for.
+
+    `cameras=False`: none (nothing is recorded). `lockstep_cameras`: sim cameras render
+    every frame due, the loop waiting for them (for runs on a sim clock).
+    """
     if recipe.robot.backend == "sim_panda":
-        return _make_sim_rig(recipe, seed)
+        return _make_sim_rig(recipe, seed, cameras, lockstep_cameras)
     if recipe.robot.backend == "frankapy":
         from democollect.robots.frankapy_backend import FrankaPyBackend  # lazy: needs frankapy
 
@@ -59,17 +64,17 @@ class _NoObjects:
         return []
 
 
-def _make_sim_rig(recipe: Recipe, seed: int) -> Rig:
+def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_cameras: bool) -> Rig:
     from democollect.sim.workcell import Workcell  # lazy: pybullet
-    from democollect.vision.sim_tracker import SimObjectTracker
+    from democollect.sim.tracker import SimObjectTracker
 
     cell = Workcell(recipe, seed=seed)
     cameras = None
     hooks = [cell.close]
-    if recipe.cameras:
-        from democollect.vision.sim_camera import SimCameraProcess, workcell_snapshot
+    if recipe.cameras and with_cameras:
+        from democollect.sim.camera_process import SimCameraProcess, workcell_snapshot
 
-        cameras = SimCameraProcess(recipe, lambda: workcell_snapshot(cell))
+        cameras = SimCameraProcess(recipe, lambda: workcell_snapshot(cell), lockstep=lockstep_cameras)
         hooks.insert(0, cameras.close)
     return Rig(
         recipe=recipe,
@@ -78,5 +83,6 @@ def _make_sim_rig(recipe: Recipe, seed: int) -> Rig:
         cameras=cameras,
         reset_scene=lambda s: cell.reset(seed=s),
         success=cell.is_success,
+        success_details=cell.success_details,
         close_hooks=hooks,
     )

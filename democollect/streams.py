@@ -38,19 +38,33 @@ def headset_goal(frame: HeadsetFrame) -> dict[str, Any]:
     }
 
 
-def robot_command(goal_seq: int, pose: Pose, width: float, outcome: str) -> dict[str, Any]:
-    """/robot/command: what was actually sent to the arm and gripper."""
-    return {"goal_seq": int(goal_seq), "pose": pose_to_dict(pose), "gripper_width": float(width), "outcome": outcome}
+def robot_command(goal_seq: int, pose: Pose, width: float, outcome: str, *, sim_step: int | None = None) -> dict[str, Any]:
+    """/robot/command: what was actually sent to the arm and gripper (from physics step `sim_step` on, in sim)."""
+    out = {"goal_seq": int(goal_seq), "pose": pose_to_dict(pose), "gripper_width": float(width), "outcome": outcome}
+    if sim_step is not None:
+        out["sim_step"] = int(sim_step)
+    return out
 
 
-def robot_state(pose: Pose, width: float, q: np.ndarray, dq: np.ndarray) -> dict[str, Any]:
-    """/robot/state: measured end-effector pose, gripper width, joints."""
-    return {
+def robot_state(pose: Pose, width: float, q: np.ndarray, dq: np.ndarray, *, sim_step: int | None = None) -> dict[str, Any]:
+    """/robot/state: measured end-effector pose, gripper width, joints (at physics step `sim_step`, in sim)."""
+    out = {
         "ee_pose": pose_to_dict(pose),
         "gripper_width": float(width),
         "joint_positions": [float(v) for v in q],
         "joint_velocities": [float(v) for v in dq],
     }
+    if sim_step is not None:
+        out["sim_step"] = int(sim_step)
+    return out
+
+
+SIM_SNAPSHOT_FORMAT = "democollect.sim_panda/1"  # the layout of SimPandaBackend.sim_snapshot() (robots/sim_panda.py)
+
+
+def sim_snapshot(sim_step: int, data: bytes, format: str = SIM_SNAPSHOT_FORMAT) -> dict[str, Any]:  # noqa: A002
+    """/sim/snapshot: the sim's whole state at physics step `sim_step` (the recorder writes the bytes as base64)."""
+    return {"sim_step": int(sim_step), "format": format, "data": bytes(data)}
 
 
 def object_states(states: list[ObjectState]) -> dict[str, Any]:

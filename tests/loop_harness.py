@@ -18,7 +18,7 @@ from democollect.link.messages import Buttons, HeadsetFrame, StationUpdate
 from democollect.link.scene_sync import HeadsetScene
 from democollect.recipes import Recipe, load_recipe
 from democollect.session import open_station
-from democollect.teleop import TeleopStation
+from democollect.core.station import StationCore
 
 GoalFn = Callable[[float, StationUpdate | None], tuple[Pose, float] | None]
 
@@ -26,9 +26,9 @@ GoalFn = Callable[[float, StationUpdate | None], tuple[Pose, float] | None]
 class Driver:
     """Sends frames to a station at a rate and steps the station between them."""
 
-    def __init__(self, station: TeleopStation) -> None:
+    def __init__(self, station: StationCore) -> None:
         self.station = station
-        self.client = HeadsetEndpoint(("127.0.0.1", station.endpoint.address[1]), host="127.0.0.1", port=0)
+        self.client = HeadsetEndpoint(("127.0.0.1", station.transport.address[1]), host="127.0.0.1", port=0)
         self.scene = HeadsetScene()
         self.last: StationUpdate | None = None
         self.updates = 0
@@ -87,7 +87,7 @@ class Driver:
 
 
 @contextmanager
-def station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> Iterator[tuple[TeleopStation, Driver]]:
+def station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> Iterator[tuple[StationCore, Driver]]:
     """A sim station on loopback and a driver talking to it."""
     recipe = load_recipe(task) if isinstance(task, str) else task
     with open_station(recipe, seed=seed, host="127.0.0.1", port=0) as station:

@@ -5,7 +5,7 @@ import time
 from pathlib import Path
 
 from democollect.episodes import channels as ch
-from democollect.episodes.manager import EpisodeManager, SessionConfig
+from democollect.session.manager import EpisodeManager, SessionConfig
 from democollect.episodes.reader import read_episode
 from democollect.link.endpoint import HeadsetEndpoint
 from democollect.link.messages import Buttons, EpisodeState, HeadsetFrame
@@ -52,7 +52,7 @@ def _session(tmp_path: Path, timeline, duration_s: float, terminal=(), episodes=
     with open_station(recipe, host="127.0.0.1", port=0) as station:
         end = time.monotonic() + duration_s + 0.5
         manager = EpisodeManager(station, config, should_stop=lambda: time.monotonic() > end)
-        headset = ButtonHeadset(station.endpoint.address[1], timeline, duration_s)
+        headset = ButtonHeadset(station.transport.address[1], timeline, duration_s)
         headset.start()
         for at, command in terminal:
             threading.Timer(at, manager.submit, args=(command,)).start()

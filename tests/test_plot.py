@@ -40,10 +40,10 @@ def _looks_drawn(img: np.ndarray) -> None:
 @pytest.fixture(scope="module")
 def sim_episode(tmp_path_factory) -> Path:
     pytest.importorskip("pybullet")
-    from democollect.replay.sim_recording import record_scripted_episode
+    from tests.sim_episodes import record_sim_episode
 
     path = tmp_path_factory.mktemp("plot") / "ep.mcap"
-    record_scripted_episode(path, load_recipe("stack_blocks"), seed=1, time_limit_s=5.0)
+    record_sim_episode(path, load_recipe("stack_blocks"), seed=1, time_limit_s=5.0)
     return path
 
 

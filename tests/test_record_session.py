@@ -11,7 +11,7 @@ import pytest
 
 from democollect.episodes import channels as ch
 from democollect.episodes.inspect import inspect_file
-from democollect.episodes.manager import EpisodeManager, SessionConfig
+from democollect.session.manager import EpisodeManager, SessionConfig
 from democollect.episodes.reader import read_episode
 from democollect.episodes.recover import recover
 from democollect.recipes import load_recipe

@@ -21,6 +21,7 @@ from mcap.reader import make_reader
 
 from democollect import streams
 from democollect.episodes import channels as ch
+from democollect.episodes.mcap_tap import McapTap
 from democollect.episodes.recorder import Recorder
 from democollect.geometry import Pose, quat_from_euler
 from democollect.recipes import load_recipe
@@ -76,10 +77,8 @@ def _record(path: Path) -> None:
         start = offset(hand, dz=-0.2)
         driver.run(1.0, lambda t, last: (start.interpolate(hand, max(0.0, 1 - t / 0.8)), 0.06))
         recorder = Recorder(path, {"task": recipe.name, "recipe": recipe.to_yaml(), "start_time_ns": str(time.time_ns())})
-        station.sink = recorder
-        t_ns = time.time_ns()
-        recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", 1), t_ns)
-        station.log_recording_start(t_ns)
+        recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", 1), time.time_ns())
+        station.begin_recording(McapTap(recorder, recipe, station.rig.cameras))
 
         span = WALL_X + 0.08 - start.position[0]  # 8 cm beyond the wall: less than the jump threshold
         out_s = span / SPEED
@@ -98,7 +97,7 @@ def _record(path: Path) -> None:
         station.set_paused(False)
         _follow_hand(driver, 0.4)  # unpaused, then reengaged
 
-        station.sink = None
+        station.end_recording()
         t_ns = time.time_ns()
         recorder.log(ch.EPISODE_EVENT, streams.episode_event("label", 1, "failure", "test"), t_ns)
         recorder.log(ch.EPISODE_EVENT, streams.episode_event("stop", 1, "failure", "test"), t_ns)

@@ -15,6 +15,7 @@ import pytest
 
 pytest.importorskip("pybullet")
 
+from democollect.episodes import channels as ch  # noqa: E402
 from democollect.episodes.recorder import Recorder  # noqa: E402
 from democollect.episodes.reader import iter_messages, read_episode  # noqa: E402
 from democollect.geometry import Pose  # noqa: E402
@@ -22,7 +23,7 @@ from democollect.recipes import load_recipe, recipe_from_yaml  # noqa: E402
 from democollect.replay import ReplayError, replay_dataset, replay_many, replay_mcap, run_plan  # noqa: E402
 from democollect.replay.dataset import plan_from_dataset  # noqa: E402
 from democollect.replay.mcap_plan import plan_from_mcap  # noqa: E402
-from democollect.replay.sim_recording import record_scripted_episode  # noqa: E402
+from tests.sim_episodes import record_sim_episode  # noqa: E402
 from democollect.video import probe, read_frame  # noqa: E402
 
 JSON_KEYS = {"success", "recorded_success", "ee_rms_mm", "ee_max_mm", "object_final_error_mm"}
@@ -38,8 +39,8 @@ def recipe():
 def episode(tmp_path_factory, recipe) -> Path:
     """One complete stack_blocks episode (about 15 s of sim time), labelled by the recipe."""
     path = tmp_path_factory.mktemp("replay") / "stack" / "episode_0000.mcap"
-    rec = record_scripted_episode(path, recipe, seed=SEED)
-    assert rec.label == "success", "the scripted operator should finish this layout"
+    label = record_sim_episode(path, recipe, seed=SEED)
+    assert label == "success", "the scripted operator should finish this layout"
     return path
 
 
@@ -47,8 +48,8 @@ def episode(tmp_path_factory, recipe) -> Path:
 def short_episode(tmp_path_factory, recipe) -> Path:
     """A 4 s episode cut short by its time limit (the first block is not yet placed): a failure."""
     path = tmp_path_factory.mktemp("replay_short") / "episode_short.mcap"
-    rec = record_scripted_episode(path, recipe, seed=3, time_limit_s=4.0)
-    assert rec.label == "failure"
+    label = record_sim_episode(path, recipe, seed=3, time_limit_s=4.0)
+    assert label == "failure"
     return path
 
 
@@ -58,18 +59,40 @@ def replayed(episode) -> dict:
 
 
 def test_replay_of_a_success_agrees_with_the_recording(replayed):
+    """From the recorded sim snapshot, by physics steps: the recorded run again, exactly."""
     r = replayed
     assert JSON_KEYS <= r.keys()
     json.dumps(r)  # the CLI prints it with --json
     assert r["recorded_success"] is True and r["success"] is True
     assert r["label"] == "success"
-    assert r["timing"] == "ticks" and r["targets_source"] == "recording"
+    assert r["timing"] == "steps" and r["targets_source"] == "recording"
     assert r["compared_states"] > 1000  # ~15 s of 90 Hz states
+    assert r["ee_max_mm"] <= 0.01 and r["gripper_rms_mm"] <= 0.01
+    assert set(r["object_final_error_mm"]) == {"block_1", "block_2"}
+    assert all(0.0 <= v <= 0.01 for v in r["object_final_error_mm"].values())
+    assert r["video"] is None and r["video_frames"] == 0
+
+
+def test_replay_by_ticks_is_close(episode):
+    """The timing of recordings without a snapshot, on the same file: close, not exact."""
+    r = replay_mcap(episode, speed=0, timing="ticks")
+    assert r["timing"] == "ticks"
+    assert r["recorded_success"] is True and r["success"] is True
     assert r["ee_rms_mm"] <= 5.0
     assert r["ee_max_mm"] < 20.0
-    assert set(r["object_final_error_mm"]) == {"block_1", "block_2"}
     assert all(0.0 <= v < 10.0 for v in r["object_final_error_mm"].values())
-    assert r["video"] is None and r["video_frames"] == 0
+
+
+def test_a_recording_without_snapshot_replays_by_ticks(episode, tmp_path):
+    """An older sim recording (no /sim/snapshot, no sim_step): "auto" falls back to ticks; "steps" refuses."""
+    path = tmp_path / "old.mcap"
+    _rewrite(episode, path, read_episode(episode).metadata, strip_sim=True)
+    assert not read_episode(path).topic(ch.SIM_SNAPSHOT)
+    r = replay_mcap(path, speed=0)
+    assert r["timing"] == "ticks"
+    assert r["success"] is True and r["ee_rms_mm"] <= 5.0
+    with pytest.raises(ReplayError, match="no usable /sim/snapshot"):
+        replay_mcap(path, speed=0, timing="steps")
 
 
 def test_replay_of_a_failure_is_a_failure(short_episode):
@@ -96,11 +119,17 @@ def test_results_do_not_depend_on_speed(short_episode):
         replay_mcap(short_episode, speed=-1)
 
 
-def _rewrite(src: Path, dst: Path, metadata: dict[str, str]) -> None:
-    """Copy a recording with its metadata replaced (every message kept, same log times)."""
+def _rewrite(src: Path, dst: Path, metadata: dict[str, str], strip_sim: bool = False) -> None:
+    """Copy a recording with its metadata replaced (every message kept, same log times).
+
+    strip_sim: leave out what only a sim recording has (the snapshot, each message's sim_step).
+    """
     rec = Recorder(dst, metadata, fsync_interval_s=None)
     for m in iter_messages(src):  # log-time order, ties in file order
-        rec.log(m.topic, m.message, m.log_time_ns, m.publish_time_ns)
+        if strip_sim and m.topic == ch.SIM_SNAPSHOT:
+            continue
+        message = {k: v for k, v in m.message.items() if k != "sim_step"} if strip_sim else m.message
+        rec.log(m.topic, message, m.log_time_ns, m.publish_time_ns)
     assert rec.close().complete
 
 
@@ -110,7 +139,7 @@ def test_hardware_recording_replays_on_log_times(episode, tmp_path):
     text = meta["recipe"].replace("backend: sim_panda", "backend: frankapy")
     assert recipe_from_yaml(text).robot.backend == "frankapy"
     path = tmp_path / "hardware.mcap"
-    _rewrite(episode, path, {**meta, "recipe": text, "backend": "frankapy"})
+    _rewrite(episode, path, {**meta, "recipe": text, "backend": "frankapy"}, strip_sim=True)
     r = replay_mcap(path, speed=0)
     assert r["timing"] == "log"
     assert r["success"] is True and r["recorded_success"] is True
@@ -130,6 +159,7 @@ def test_replay_video(short_episode, tmp_path):
     first, last = read_frame(out, 0), read_frame(out, expected - 1)
     assert first.std() > 10  # not blank
     assert np.abs(first.astype(int) - last.astype(int)).mean() > 0.5  # the arm moved
+    assert r["timing"] == "steps" and r["ee_max_mm"] <= 0.01  # rendering leaves the physics alone
 
 
 def test_video_with_unknown_camera_fails_before_writing(short_episode, tmp_path):

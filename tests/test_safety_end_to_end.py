@@ -11,6 +11,7 @@ import pytest
 
 from democollect.episodes import channels as ch
 from democollect.episodes.reader import read_episode
+from democollect.episodes.mcap_tap import McapTap
 from democollect.episodes.recorder import Recorder
 from democollect.geometry import Pose
 from democollect.recipes import load_recipe, parse_recipe
@@ -39,7 +40,7 @@ def test_push_through_the_wall_and_back(tmp_path: Path, mode: str) -> None:
         start = offset(hand, dz=-0.2)  # low over the table, x = 0.5
         driver.run(1.5, lambda t, last: (start.interpolate(hand, max(0.0, 1 - t)), 0.06))
         recorder = Recorder(path, {"task": recipe.name, "recipe": recipe.to_yaml()})
-        station.sink = recorder
+        station.begin_recording(McapTap(recorder, recipe))
         # out at 0.25 m/s to 8 cm beyond the wall (less than the jump threshold), then back in
         span = WALL_X + 0.08 - start.position[0]
         out_s = span / 0.25
@@ -56,7 +57,7 @@ def test_push_through_the_wall_and_back(tmp_path: Path, mode: str) -> None:
             return push(t, last)
 
         driver.run(2 * out_s + 0.8, measured)
-        station.sink = None
+        station.end_recording()
         summary = recorder.close({"label": "test"})
     assert summary.complete and not summary.failed
 

@@ -1,5 +1,5 @@
 """The scripted operator: plans from what it sees, moves like a person, copes with refusals,
-missing objects and failed grasps; and `run_operator_in_sim` on top of it."""
+missing objects and failed grasps; and `run_sim` (the station core on the sim clock) on top of it."""
 
 import math
 
@@ -12,9 +12,9 @@ from democollect.operators.motion import min_jerk, wrap_quarter, yaw_of
 from democollect.operators.scripted import plan_tasks
 from democollect.recipes import load_recipe
 from democollect.safety import EEPolytope, SafetyFilter
-from democollect.sim.run_operator import run_operator_in_sim
+from democollect.session import run_sim
 from democollect.sim.workcell import Workcell
-from democollect.vision.sim_tracker import SimObjectTracker
+from democollect.sim.tracker import SimObjectTracker
 
 RATE = 90.0
 
@@ -214,12 +214,12 @@ def test_it_retries_a_grasp_that_failed(stack_cell):
     assert stack_cell.is_success() and op.done
 
 
-def test_run_operator_in_sim_reports_per_episode_and_the_rate():
-    result = run_operator_in_sim("pick_place", "scripted", episodes=2, seed=10)
+def test_run_sim_reports_per_episode_and_the_rate():
+    result = run_sim(load_recipe("pick_place"), "scripted", episodes=2, seed=10)
     assert result["episodes"] == 2
     assert result["successes"] == sum(r["success"] for r in result["results"])
     assert result["success_rate"] == result["successes"] / 2
     assert [r["seed"] for r in result["results"]] == [10, 11]
     assert all(r["operator_done"] for r in result["results"])
     with pytest.raises(ValueError):
-        run_operator_in_sim("pick_place", "scripted", episodes=0)
+        run_sim(load_recipe("pick_place"), "scripted", episodes=0)

@@ -128,6 +128,37 @@ def test_advance_steps_whole_physics_steps_and_carries_the_rest(cell):
     assert robot.time == pytest.approx(robot.steps / 240.0)
 
 
+def test_sim_step_counts_physics_steps_since_the_clock_started(cell):
+    robot = cell.robot
+    assert robot.sim_step == 0  # the reset ends with reset_clock
+    robot.advance(0.1)
+    robot.step()
+    assert robot.sim_step == robot.steps == 25
+    robot.reset_clock()
+    assert robot.sim_step == 0
+
+
+def test_a_snapshot_puts_back_the_python_side_state(cell):
+    robot = cell.robot
+    robot.arm.go_to_pose(Pose([0.6, 0.1, 0.2], top_down(0.3)))
+    robot.gripper.goto_gripper(0.03)
+    settle(cell, 0.2)
+
+    def state():
+        return (robot.arm.snapshot_state(), robot.gripper.goal, robot.sim_step, robot.time,
+                robot.arm.get_joint_positions().tolist(), {k: p.to_list() for k, p in cell.poses().items()})
+
+    before = state()
+    data = robot.sim_snapshot()
+    assert state() == before  # taking it changes nothing that can be seen
+    robot.arm.go_to_pose(Pose([0.4, -0.1, 0.3], top_down(0.0)))
+    robot.gripper.goto_gripper(0.08)
+    settle(cell, 0.2)
+    assert state() != before
+    robot.restore_snapshot(data)
+    assert state() == before
+
+
 def test_a_grasped_block_lifts_and_stays_in_the_gripper(cell):
     robot = cell.robot
     block = cell.object_poses()["block_1"]

@@ -10,7 +10,7 @@ from democollect.recipes import CameraSpec, load_recipe
 from democollect.sim.camera import camera_pose, intrinsics
 from democollect.sim.layout import sample_objects, sample_targets
 from democollect.sim.workcell import Workcell
-from democollect.vision.sim_tracker import SimObjectTracker
+from democollect.sim.tracker import SimObjectTracker
 
 
 @pytest.fixture(scope="module")

@@ -10,9 +10,9 @@ from tests.loop_harness import engage, offset, station_and_driver
 
 def test_learns_headset_address_and_creates_the_scene() -> None:
     with station_and_driver() as (station, driver):
-        assert station.endpoint.peer is None
+        assert station.transport.peer is None
         engage(driver, 0.2)
-        assert station.endpoint.peer == driver.client.address
+        assert station.transport.peer == driver.client.address
         recipe = station.recipe
         expected = {o.key for o in recipe.objects} | {t.key for t in recipe.targets}
         assert set(driver.scene.known_keys) == expected
@@ -93,11 +93,11 @@ def test_malformed_datagrams_are_counted_and_the_loop_carries_on() -> None:
         hand = engage(driver, 0.2)
         raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         for junk in (b"", b"\x00" * 3, b"DCL1" + b"\xff" * 40, bytes(range(256)) * 4):
-            raw.sendto(junk, ("127.0.0.1", station.endpoint.address[1]))
+            raw.sendto(junk, ("127.0.0.1", station.transport.address[1]))
         raw.close()
         goal = offset(hand, dz=0.03)
         driver.run(1.2, lambda t, last: (goal, 0.04))
-        assert station.endpoint.stats.malformed >= 4
+        assert station.transport.stats.malformed >= 4
         assert np.linalg.norm(driver.hand().position - goal.position) < 0.005
 
 

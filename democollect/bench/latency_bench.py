@@ -82,8 +82,8 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
     ctx = mp.get_context("spawn")
     results = ctx.Queue()
     with open_station(recipe, seed=0, host="127.0.0.1", port=0) as station:
-        station.episode = EpisodeStatus(state=EpisodeState.RECORDING, index=1)  # the headset's operator acts
-        port = station.endpoint.address[1]
+        station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))  # the headset's operator acts
+        port = station.transport.address[1]
         proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
         proc.start()
         report = None
@@ -111,7 +111,7 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
         rate_mean, rate_low = rate_figures(updates)
         h_mean, h_low = rate_figures(send_times)
         goals_sent = report["goals_sent"]
-        link = station.endpoint.stats
+        link = station.transport.stats
         out: dict[str, Any] = {
             "objects": objects,
             "rate_hz_target": rate_hz,

@@ -153,8 +153,3 @@ def bench_recorder(
         "compression": compression,
     }
 
-
-def compare_modes(seconds: float = 2.0, directory: str | Path | None = None) -> list[dict[str, Any]]:
-    """bench_recorder for chunked zstd / lz4 / uncompressed and unchunked writing."""
-    modes = [(True, "zstd"), (True, "lz4"), (True, "none"), (False, "none")]
-    return [bench_recorder(seconds, chunked=c, compression=z, directory=directory) for c, z in modes]

@@ -18,6 +18,7 @@ import numpy as np
 
 from democollect.bench.latency_bench import headset_process, rate_figures
 from democollect.bench.record_bench import bench_recorder
+from democollect.episodes.mcap_tap import McapTap
 from democollect.episodes.recorder import Recorder
 from democollect.link.messages import EpisodeState, EpisodeStatus
 from democollect.recipes import load_recipe
@@ -38,11 +39,11 @@ def bench_record(seconds: float = 5.0, segments: int = 6, task: str = "stack_blo
     lows: dict[bool, list[float]] = {True: [], False: []}
     written = 0
     with tempfile.TemporaryDirectory() as tmp, open_station(recipe, seed=0, host="127.0.0.1", port=0) as station:
-        station.episode = EpisodeStatus(state=EpisodeState.RECORDING, index=1)
+        station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))
         total = seconds * segments + 3.0
         proc = ctx.Process(
             target=headset_process,
-            args=(recipe.to_yaml(), station.endpoint.address[1], recipe.rates.headset_hz, total, False, results),
+            args=(recipe.to_yaml(), station.transport.address[1], recipe.rates.headset_hz, total, False, results),
             daemon=True,
         )
         proc.start()
@@ -53,14 +54,13 @@ def bench_record(seconds: float = 5.0, segments: int = 6, task: str = "stack_blo
         for i in range(segments):
             on = i % 2 == 1
             recorder = Recorder(Path(tmp) / f"segment_{i}.mcap", {"task": recipe.name}) if on else None
-            station.sink = recorder
             if recorder is not None:
-                station.log_recording_start(time.time_ns())
+                station.begin_recording(McapTap(recorder, recipe, station.rig.cameras))
             start_ns = time.monotonic_ns()
             seg_end = time.monotonic() + seconds
             while time.monotonic() < seg_end:
                 station.step(seg_end)
-            station.sink = None
+            station.end_recording()
             if recorder is not None:
                 written += recorder.close({"label": "bench"}).written
             times = [t for t in station.stats.update_times_ns if t >= start_ns]

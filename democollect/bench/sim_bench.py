@@ -1,11 +1,12 @@
 """How fast the sim runs: physics steps per second with the arm under control, headless.
 
-The arm is driven as in real use: the scripted operator sends goals at the headset rate
-while the backend runs IK at the control rate and steps physics at physics_hz, with
-blocks grasped, carried and stacked, episode after episode for a wall-clock budget
-(resets are not timed). `steps_per_s` counts physics steps over the time spent inside
-`robot.advance` (physics + IK + motors); `loop_realtime_factor` counts the whole
-`sim --operator` loop (operator and object tracker too).
+The arm is driven as in real use, through the station core on the sim clock: the
+scripted operator behind a simulated headset sends goals at the headset rate over the
+in-process link, the safety filter and the core command the backend, which runs IK at
+the control rate and steps physics at physics_hz, with blocks grasped, carried and
+stacked, episode after episode for a wall-clock budget. `steps_per_s` counts physics
+steps over the CPU time spent advancing the robot (physics + IK + motors);
+`loop_realtime_factor` counts the whole loop (operator, link, safety, tracker too).
 
 Times are this process's CPU time, so other work on the machine (it has 2 cores, shared)
 does not distort the figures; the wall-clock real-time factor is reported beside them.
@@ -14,11 +15,11 @@ does not distort the figures; the wall-clock real-time factor is reported beside
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
-from democollect.operators import OperatorObservation, make_operator
+from democollect.session.manager import EpisodeManager, SessionConfig
 from democollect.recipes import Recipe, load_recipe
-from democollect.sim.workcell import Workcell
-from democollect.vision.sim_tracker import SimObjectTracker
+from democollect.session.stations import open_sim_station
 
 
 def bench_sim(task: str | Recipe = "stack_blocks", seconds: float = 5.0, seed: int = 0) -> dict:
@@ -31,48 +32,28 @@ def bench_sim(task: str | Recipe = "stack_blocks", seconds: float = 5.0, seed: i
     if not seconds > 0:
         raise ValueError(f"seconds must be > 0, got {seconds}")
     recipe = task if isinstance(task, Recipe) else load_recipe(task)
-    workcell = Workcell(recipe, seed=seed)
-    operator = make_operator("scripted", recipe, seed)
-    tracker = SimObjectTracker(workcell, include_targets=True)
-    robot = workcell.robot
-    dt = 1.0 / recipe.rates.headset_hz
-    steps, episode = 0, 0
-    sim_s = cpu_advance = cpu_loop = wall_loop = 0.0
-    try:
-        while wall_loop < seconds:
-            workcell.reset(seed + episode)
-            operator.reset(seed + episode)
-            episode += 1
-            first_step = robot.steps
-            cpu0, wall0 = time.process_time(), time.perf_counter()
-            while workcell.time < recipe.episode.time_limit_s and wall_loop + time.perf_counter() - wall0 < seconds:
-                t = workcell.time
-                seen = {s.key: s.pose for s in tracker.update(t)}
-                obs = OperatorObservation(t, robot.arm.get_pose(), robot.gripper.get_gripper_width(), seen)
-                action = operator.act(obs)
-                robot.arm.go_to_pose(action.goal)
-                robot.gripper.goto_gripper(action.gripper_width)
-                c0 = time.process_time()
-                robot.advance(dt)
-                cpu_advance += time.process_time() - c0
-                if action.done:
-                    break
-            cpu_loop += time.process_time() - cpu0
-            wall_loop += time.perf_counter() - wall0
-            steps += robot.steps - first_step
-            sim_s += workcell.time
-    finally:
-        workcell.close()
-    steps_per_s = steps / cpu_advance if cpu_advance > 0 else 0.0
+    config = SessionConfig(out_dir=Path("."), episodes=None, seed=seed, headset="sim", auto_start=True,
+                           reset_time_s=0.0, record=False)
+    with open_sim_station(recipe, seed=seed) as (station, _headset):
+        wall0, cpu0 = time.perf_counter(), time.process_time()
+        manager = EpisodeManager(station, config, should_stop=lambda: time.perf_counter() - wall0 >= seconds)
+        summary = manager.run()
+        cpu_loop, wall_loop = time.process_time() - cpu0, time.perf_counter() - wall0
+        stats = station.stats
+        ik_hz = station.rig.backend.ik_hz
+    physics_hz = recipe.rates.physics_hz
+    steps = int(round(stats.robot_time_s * physics_hz))
+    steps_per_s = steps / stats.advance_cpu_s if stats.advance_cpu_s > 0 else 0.0
+    sim_s = stats.robot_time_s
     return {
         "task": recipe.name,
-        "physics_hz": recipe.rates.physics_hz,
-        "ik_hz": robot.ik_hz,
-        "episodes": episode,
+        "physics_hz": physics_hz,
+        "ik_hz": ik_hz,
+        "episodes": len(summary.episodes),
         "sim_seconds": round(sim_s, 3),
         "steps": steps,
         "steps_per_s": round(steps_per_s, 1),
-        "realtime_factor": round(steps_per_s / recipe.rates.physics_hz, 2),
+        "realtime_factor": round(steps_per_s / physics_hz, 2),
         "loop_realtime_factor": round(sim_s / cpu_loop, 2) if cpu_loop > 0 else 0.0,
         "wall_realtime_factor": round(sim_s / wall_loop, 2) if wall_loop > 0 else 0.0,
         "cpu_s": round(cpu_loop, 3),

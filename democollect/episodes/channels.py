@@ -54,6 +54,7 @@ LINK_STATS = "/link/stats"
 EPISODE_EVENT = "/episode/event"
 TF = "/tf"
 SCENE = "/scene"
+SIM_SNAPSHOT = "/sim/snapshot"
 
 # Fixed topic -> schema name (the file schemas/mcap/<name>.json).
 TOPIC_SCHEMAS: dict[str, str] = {
@@ -68,6 +69,7 @@ TOPIC_SCHEMAS: dict[str, str] = {
     EPISODE_EVENT: "democollect.EpisodeEvent",
     TF: "foxglove.FrameTransforms",
     SCENE: "foxglove.SceneUpdate",
+    SIM_SNAPSHOT: "democollect.SimSnapshot",
 }
 
 _CAMERA_NAME = r"[A-Za-z0-9_.-]+"

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from democollect.geometry import normalize_quat
 
 NS_PER_S = 1_000_000_000
 
@@ -225,11 +224,6 @@ def continuous_quats(quats: np.ndarray, reference: np.ndarray | None = None) -> 
             q[k] = -q[k]
         prev = q[k]
     return q
-
-
-def canonical_quat(q: np.ndarray) -> np.ndarray:
-    """One representative of q and -q (w >= 0): for comparing orientations in tests and checks."""
-    return normalize_quat(q)
 
 
 def _as_rows(values: np.ndarray, n: int) -> np.ndarray:

@@ -1,6 +1,6 @@
 """UDP endpoints of the link: the station's, and its mirror for a headset client.
 
-Non-blocking sockets, nothing threaded: the owner calls `poll()` once a tick (it drains
+Non-blocking, nothing threaded: the owner calls `poll()` once a tick (it drains
 every pending datagram and returns the messages they complete, oldest first) and
 `send(msg)` when it has something to say. The station needs no address typed in: it
 replies to wherever the latest valid headset message came from. A headset client is
@@ -8,19 +8,23 @@ given the station's address, or broadcasts until the station first answers and t
 talks to the address the answer came from.
 
 Default ports as the reference app: the station listens on 8001, the headset on 8000.
+
+The datagrams travel on a `DatagramWire` (datagrams.py): a UDP socket bound from
+(host, port) by default, or any wire passed as `wire=` (an in-memory pipe for sim runs
+and tests: `in_process_link()`).
 """
 
 from __future__ import annotations
 
 import errno
 import secrets
-import socket
 import time
 from collections.abc import Callable
 from typing import ClassVar, Generic, TypeVar
 
 from democollect.errors import DemocollectError
 from democollect.link.codec import TYPE_HEADSET_FRAME, TYPE_STATION_UPDATE, encode_datagrams
+from democollect.link.datagrams import BROADCAST, Address, DatagramWire, UdpWire, memory_pipe
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.receiver import Receiver
@@ -28,12 +32,9 @@ from democollect.link.stats import LinkStats
 
 STATION_PORT = 8001
 HEADSET_PORT = 8000
-BROADCAST = "255.255.255.255"
-_RECV_SIZE = 65535
 
 In = TypeVar("In", HeadsetFrame, StationUpdate)
 Out = TypeVar("Out", HeadsetFrame, StationUpdate)
-Address = tuple[str, int]
 
 
 class LinkBindError(DemocollectError, OSError):
@@ -61,14 +62,15 @@ def new_session_id() -> int:
 
 
 class LinkEndpoint(Generic[In, Out]):
-    """One side of the link: a bound non-blocking UDP socket plus the receive path.
+    """One side of the link: a datagram wire (a bound UDP socket by default) plus the receive path.
 
     Keyword options: `peer` - where to send before anything is received (None: nowhere);
     `learn_peer` - send to the source of the latest valid message; `session_id` - this
     side's session (random by default); `max_payload` - fragment size; `clock` - seconds
     for liveness and expiry (time.monotonic); `time_ns` - the sender timestamp
     (time.time_ns); `session_takeover_s`, `reassembly_timeout_s`, `max_partial_messages`,
-    `max_fragments` - see `Receiver`; `rcvbuf` - socket receive buffer to ask for.
+    `max_fragments` - see `Receiver`; `rcvbuf` - socket receive buffer to ask for;
+    `wire` - carry datagrams on this wire instead of binding a UDP socket.
     """
 
     receives: ClassVar[type]
@@ -91,6 +93,7 @@ class LinkEndpoint(Generic[In, Out]):
         max_partial_messages: int = 8,
         max_fragments: int = 1024,
         rcvbuf: int = 1 << 20,
+        wire: DatagramWire | None = None,
     ) -> None:
         if not 0 < max_payload <= MAX_FRAGMENT_PAYLOAD:
             raise ValueError(f"max_payload must be within 1..{MAX_FRAGMENT_PAYLOAD}")
@@ -111,27 +114,19 @@ class LinkEndpoint(Generic[In, Out]):
             max_partial_messages=max_partial_messages,
             max_fragments=max_fragments,
         )
-        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        try:
-            self._sock.setblocking(False)
+        if wire is None:
             try:
-                self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
-            except OSError:
-                pass  # a smaller buffer only means more drops under a flood
-            if peer is not None and peer[0] == BROADCAST:
-                self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_BROADCAST, 1)
-            self._sock.bind((host, port))
-        except OSError as e:
-            self._sock.close()
-            raise LinkBindError.from_os_error(e, host, port) from None
+                wire = UdpWire(host, port, broadcast=peer is not None and peer[0] == BROADCAST, rcvbuf=rcvbuf)
+            except OSError as e:
+                raise LinkBindError.from_os_error(e, host, port) from None
+        self._wire = wire
 
     # ------------------------------------------------------------ properties
 
     @property
     def address(self) -> Address:
         """The bound (host, port); the port is the real one when 0 was asked for."""
-        host, port = self._sock.getsockname()[:2]
-        return host, port
+        return self._wire.address
 
     @property
     def peer(self) -> Address | None:
@@ -149,8 +144,15 @@ class LinkEndpoint(Generic[In, Out]):
         return self._receiver.session_id
 
     def fileno(self) -> int:
-        """The socket's descriptor, for select()/selectors."""
-        return self._sock.fileno()
+        """The socket's descriptor, for select()/selectors (UDP wires only)."""
+        fileno = getattr(self._wire, "fileno", None)
+        if fileno is None:
+            raise TypeError(f"a {type(self._wire).__name__} has no file descriptor: use wait_readable")
+        return fileno()
+
+    def wait_readable(self, timeout_s: float) -> bool:
+        """Block up to `timeout_s` for a datagram; True when one is pending."""
+        return self._wire.wait_readable(timeout_s)
 
     # ------------------------------------------------------------ receive
 
@@ -161,17 +163,13 @@ class LinkEndpoint(Generic[In, Out]):
         datagrams are counted in `stats` and dropped.
         """
         out: list[In] = []
-        sock, feed = self._sock, self._receiver.feed
+        recv, feed = self._wire.recv, self._receiver.feed
         now = self._clock()
         for _ in range(max_datagrams):
-            try:
-                data, addr = sock.recvfrom(_RECV_SIZE)
-            except BlockingIOError:
+            got = recv()
+            if got is None:
                 break
-            except (ConnectionResetError, ConnectionRefusedError):
-                continue  # an ICMP error for an earlier send (some platforms report it here)
-            except OSError:
-                break
+            data, addr = got
             msg = feed(data, now)
             if msg is not None:
                 if self.learn_peer:
@@ -200,7 +198,7 @@ class LinkEndpoint(Generic[In, Out]):
         st = self.stats
         for d in datagrams:
             try:
-                self._sock.sendto(d, peer)
+                self._wire.send(d, peer)
             except OSError:
                 st.send_errors += 1
                 break  # the rest of this message is useless without this fragment
@@ -214,8 +212,8 @@ class LinkEndpoint(Generic[In, Out]):
     # ------------------------------------------------------------ lifetime
 
     def close(self) -> None:
-        """Close the socket."""
-        self._sock.close()
+        """Close the wire (the socket)."""
+        self._wire.close()
 
     def __enter__(self) -> "LinkEndpoint[In, Out]":
         return self
@@ -256,3 +254,18 @@ class HeadsetEndpoint(LinkEndpoint[StationUpdate, HeadsetFrame]):
         self, station: Address | None = None, host: str = "0.0.0.0", port: int = HEADSET_PORT, **options
     ) -> None:
         super().__init__(host, port, peer=station if station is not None else (BROADCAST, STATION_PORT), **options)
+
+
+def in_process_link(
+    clock: Callable[[], float] = time.monotonic, time_ns: Callable[[], int] = time.time_ns
+) -> tuple[StationEndpoint, HeadsetEndpoint]:
+    """A station and a headset endpoint joined by an in-memory pipe: the whole link, no socket.
+
+    Both sides read `clock` for liveness and stamp messages with `time_ns`, so a sim clock
+    makes the link run in sim time.
+    """
+    station_wire, headset_wire = memory_pipe()
+    station = StationEndpoint(wire=station_wire, clock=clock, time_ns=time_ns)
+    headset = HeadsetEndpoint(station_wire.address, wire=headset_wire, clock=clock, time_ns=time_ns)
+    return station, headset
+

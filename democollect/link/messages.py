@@ -51,7 +51,7 @@ class EpisodeState(IntEnum):
     IDLE = 0  # waiting for start
     RECORDING = 1
     RESETTING = 2
-    SAVING = 3
+    AWAITING_LABEL = 3  # recording stopped, the operator is asked for a label
     DONE = 4  # all planned episodes recorded
 
 

@@ -36,11 +36,6 @@ def wrap_quarter(a: float) -> float:
     return a - (math.pi / 2) * math.floor(a / (math.pi / 2) + 0.5)
 
 
-def wrap_pi(a: float) -> float:
-    """Angle wrapped to (-pi, pi]."""
-    return a - 2 * math.pi * math.floor(a / (2 * math.pi) + 0.5)
-
-
 def grasp_yaw(block_yaw: float, current_yaw: float) -> float:
     """The hand yaw aligned with the block's faces (mod 90 deg) closest to the current yaw."""
     return current_yaw + wrap_quarter(block_yaw - current_yaw)

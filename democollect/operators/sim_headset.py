@@ -4,6 +4,10 @@ It knows only what a real headset app knows: the station's scene updates (hand p
 gripper width, objects by key, episode status). Each frame it asks its operator for a goal
 and sends it, with the keys it knows and the ones it was sent updates for but lacks.
 It presses start/stop when the operator says the task is done.
+
+It runs in real time in its own thread (`run`, over UDP or any headset endpoint), or on a
+sim clock (`drive_on`): each frame is then a timer of the clock, so a sim run interleaves
+headset and station deterministically.
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ from __future__ import annotations
 import random
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -66,13 +71,18 @@ class SimulatedHeadset:
         flood: bool = False,
         host: str = "127.0.0.1",
         port: int = 0,
+        endpoint: HeadsetEndpoint | None = None,
+        clock: Callable[[], float] = time.monotonic,
     ) -> None:
+        """`endpoint` replaces the UDP endpoint to `station` (e.g. an in-process link's headset
+        side); `clock` is the time the headset lives in (monotonic seconds)."""
         self.recipe = recipe
         self.rate_hz = rate_hz or recipe.rates.headset_hz
         self.jitter = jitter
         self.flood = flood
         self.seed = seed
-        self.endpoint = HeadsetEndpoint(station, host=host, port=port)
+        self.endpoint = endpoint if endpoint is not None else HeadsetEndpoint(station, host=host, port=port)
+        self._now = clock
         self.operator = make_operator(operator, recipe, seed)
         self.scene = HeadsetScene()
         self._rng = random.Random(seed)
@@ -94,14 +104,31 @@ class SimulatedHeadset:
         self._report.stats = self.endpoint.stats.counters()
         return self._report
 
+    def drive_on(self, clock: Any, start: float = 0.0) -> None:
+        """Send each frame as a timer of `clock` (a core.clock.SimClock), from `start` on,
+        until stopped or the station says it is done. Frames go out at the rate, no jitter."""
+        period = 1.0 / self.rate_hz
+
+        def frame() -> None:
+            if self._stop.is_set():
+                return
+            self._receive()
+            if self._last is not None and self._last.episode.state == EpisodeState.DONE:
+                return
+            now = clock.now()
+            self._send_frame(now)
+            clock.schedule(now + period, frame)
+
+        clock.schedule(start, frame)
+
     def run(self, duration_s: float | None = None) -> HeadsetReport:
         """Send frames until stopped, the duration passes, or the station says it is done."""
         period = 1.0 / self.rate_hz
-        start = time.monotonic()
+        start = self._now()
         tick = start
         try:
             while not self._stop.is_set():
-                now = time.monotonic()
+                now = self._now()
                 if duration_s is not None and now - start >= duration_s:
                     break
                 self._receive()
@@ -114,8 +141,8 @@ class SimulatedHeadset:
                 tick += period
                 # Jitter moves each send around its slot without drifting the mean rate.
                 target = tick + self._rng.uniform(-self.jitter, self.jitter) * period
-                if target - time.monotonic() < -0.5:  # a long stall: resynchronise rather than burst
-                    tick = time.monotonic()
+                if target - self._now() < -0.5:  # a long stall: resynchronise rather than burst
+                    tick = self._now()
                 self._receive_until(target)
         finally:
             self.report()
@@ -126,34 +153,28 @@ class SimulatedHeadset:
 
     def _receive_until(self, deadline: float) -> None:
         """Take station updates as they arrive (so round trips are timed on arrival) until deadline."""
-        import select
-
-        fd = self.endpoint.fileno()
         while not self._stop.is_set():
-            remaining = deadline - time.monotonic()
+            remaining = deadline - self._now()
             if remaining <= 0:
                 return
-            readable, _, _ = select.select([fd], [], [], remaining)
-            if readable:
+            if self.endpoint.wait_readable(remaining):
                 self._receive()
 
     def _wait_for_answer(self, timeout_s: float) -> None:
-        import select
-
         seq = self._report.sent_seqs[-1] if self._report.sent_seqs else 0
-        end = time.monotonic() + timeout_s
+        end = self._now() + timeout_s
         while self._last is None or self._last.goal.seq < seq:
-            remaining = end - time.monotonic()
+            remaining = end - self._now()
             if remaining <= 0 or self._stop.is_set():
                 return
-            select.select([self.endpoint.fileno()], [], [], remaining)
+            self.endpoint.wait_readable(remaining)
             self._receive()
 
     def _receive(self) -> None:
         updates = self.endpoint.poll()
         if not updates:
             return
-        now_ns = time.monotonic_ns()
+        now_ns = int(self._now() * 1e9)
         rep = self._report
         for u in updates:
             self.scene.apply(u)
@@ -166,7 +187,7 @@ class SimulatedHeadset:
         rep.last_state = ep.state.name.lower()
         if ep.state == EpisodeState.RECORDING and ep.index != self._episode_index:
             self._episode_index = ep.index
-            self._episode_t0 = time.monotonic()
+            self._episode_t0 = self._now()
             self._done_pressed = False
             self.operator.reset(self.seed + ep.index - 1)
             rep.episodes_seen += 1
@@ -204,7 +225,7 @@ class SimulatedHeadset:
             station_seq_ack=last.seq if last is not None else 0,
             goal_valid=goal_valid,
         )
-        sent_ns = time.monotonic_ns()
+        sent_ns = int(self._now() * 1e9)
         if self.endpoint.send(frame) and goal_valid:
             rep = self._report
             rep.goals_sent += 1

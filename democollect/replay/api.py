@@ -25,7 +25,8 @@ def replay_mcap(
 
     speed: wall-clock pacing (1.0 real time, 0 as fast as possible); results do not depend on it.
     video: write the replay, seen from `camera` (default: the recipe's first, else a default view), to this MP4.
-    timing: "auto", "ticks" or "log" (replay/mcap_plan.py). Raises ReplayError.
+    timing: "auto", "steps", "ticks" or "log" (replay/mcap_plan.py; "auto" takes "steps", the exact
+    replay, when the recording has a sim snapshot). Raises ReplayError.
     """
     plan = plan_from_mcap(path, timing=timing)
     return run_plan(plan, speed=speed, video=video, camera=camera, video_fps=video_fps).to_dict()

@@ -1,8 +1,16 @@
 """A replay plan from an MCAP recording: the recipe from its metadata, the rest from its streams.
 
-Timing. The replay's t = 0 is the first recorded robot state; its joints, gripper width
-and the objects' first recorded poses are the start state. Commands are re-issued at
-their recorded times, in one of two ways:
+Timing. The replay's t = 0 is the first recorded robot state. Commands are re-issued in
+one of three ways:
+
+- "steps" (sim recordings with a /sim/snapshot and the `sim_step` of every command and
+  state): the sim is put into the snapshot's state, then stepped one physics step at a
+  time; each command is re-issued once the step count reaches its `sim_step`, and each
+  recorded state is compared at its own `sim_step`. This is the station's physics again,
+  exactly (the sim is deterministic).
+
+Without a snapshot, the start state is the first recorded robot state (joints, gripper
+width) and the objects' first recorded poses, and commands go by their log times:
 
 - "ticks" (sim recordings): the station's sim advances at control ticks only (the
   /robot/state log times), and a command received during a control period drives the
@@ -13,7 +21,8 @@ their recorded times, in one of two ways:
 - "log" (hardware recordings): the arm moved in real time, so a command takes effect at
   its own log time.
 
-"auto" picks "ticks" for the sim_panda backend and "log" for any other.
+"auto" picks "steps" when the recording has what it needs, else "ticks" for the sim_panda
+backend and "log" for any other.
 """
 
 from __future__ import annotations
@@ -21,16 +30,20 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
+import base64
+import binascii
+
 import numpy as np
 
-from democollect.episodes.channels import OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE
+from democollect.core.station import MAX_TICK_S  # the station's cap on robot time per control tick
+from democollect.episodes.channels import OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, SIM_SNAPSHOT
 from democollect.episodes.reader import NotRecordingError, UnfinishedRecordingError, read_episode
 from democollect.geometry import Pose
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
-from democollect.replay.plan import Command, ReplayError, ReplayPlan, pose_from_dict
+from democollect.replay.plan import Command, ReplayError, ReplayPlan, exact_pose_from_dict, pose_from_dict
+from democollect.robots.sim_panda import SNAPSHOT_FORMAT
 
-TIMINGS = ("auto", "ticks", "log")
-MAX_TICK_S = 0.1  # the station never advances its sim by more than this per control tick (teleop.py)
+TIMINGS = ("auto", "steps", "ticks", "log")
 N_JOINTS = 7
 
 
@@ -52,7 +65,18 @@ def _seed(metadata: dict[str, str]) -> int:
         return 0
 
 
-def _parse_states(msgs: list, dropped: Counter) -> list[tuple[int, np.ndarray, float, np.ndarray | None, np.ndarray | None]]:
+def _sim_step(m: dict) -> int | None:
+    """The message's `sim_step` (None if absent); ValueError if it is not a step count."""
+    step = m.get("sim_step")
+    if step is None:
+        return None
+    if isinstance(step, bool) or not isinstance(step, int) or step < 0:
+        raise ValueError("sim_step")
+    return step
+
+
+def _parse_states(msgs: list, dropped: Counter) -> list[tuple[int, np.ndarray, float, np.ndarray | None,
+                                                              np.ndarray | None, int | None]]:
     out = []
     for t, m in msgs:
         try:
@@ -62,37 +86,54 @@ def _parse_states(msgs: list, dropped: Counter) -> list[tuple[int, np.ndarray, f
                 raise ValueError("width")
             q = np.asarray(m.get("joint_positions") or [], dtype=float)
             dq = np.asarray(m.get("joint_velocities") or [], dtype=float)
-        except (KeyError, TypeError, ValueError):
+            step = _sim_step(m)
+        except (KeyError, TypeError, ValueError, AttributeError):
             dropped[ROBOT_STATE] += 1
             continue
         q_ok = q.shape == (N_JOINTS,) and bool(np.all(np.isfinite(q)))
         dq_ok = dq.shape == (N_JOINTS,) and bool(np.all(np.isfinite(dq)))
-        out.append((int(t), pose.position, width, q if q_ok else None, dq if dq_ok else None))
+        out.append((int(t), pose.position, width, q if q_ok else None, dq if dq_ok else None, step))
     out.sort(key=lambda r: r[0])
     return out
 
 
-def _parse_commands(msgs: list, dropped: Counter) -> list[tuple[int, Pose, float]]:
+def _parse_commands(msgs: list, dropped: Counter) -> list[tuple[int, Pose, float, int | None]]:
     out = []
     for t, m in msgs:
         try:
-            pose = pose_from_dict(m["pose"])
+            pose = exact_pose_from_dict(m["pose"])
             width = float(m["gripper_width"])
             if not np.isfinite(width):
                 raise ValueError("width")
-        except (KeyError, TypeError, ValueError):
+            step = _sim_step(m)
+        except (KeyError, TypeError, ValueError, AttributeError):
             dropped[ROBOT_COMMAND] += 1
             continue
-        out.append((int(t), pose, width))
+        out.append((int(t), pose, width, step))
     out.sort(key=lambda r: r[0])  # stable: commands logged at the same ns keep their order
     return out
 
 
-def _parse_objects(msgs: list, keys: set[str], dropped: Counter) -> tuple[dict[str, Pose], dict[str, Pose]]:
-    """(first, last) visible recorded pose of each key in `keys`."""
+def _parse_snapshot(msgs: list, dropped: Counter) -> tuple[int, bytes] | None:
+    """(sim_step, bytes) of the recording's first usable /sim/snapshot, None if it has none."""
+    for _t, m in msgs:
+        try:
+            step = _sim_step(m)
+            if step is None or m["format"] != SNAPSHOT_FORMAT:
+                raise ValueError("format")
+            return step, base64.b64decode(m["data"], validate=True)
+        except (KeyError, TypeError, ValueError, AttributeError, binascii.Error):
+            dropped[SIM_SNAPSHOT] += 1
+    return None
+
+
+def _parse_objects(msgs: list, keys: set[str], dropped: Counter
+                   ) -> tuple[dict[str, Pose], dict[str, Pose], dict[str, int]]:
+    """(first, last) visible recorded pose of each key in `keys`, and the log time of the last."""
     first: dict[str, Pose] = {}
     last: dict[str, Pose] = {}
-    for _t, m in msgs:
+    last_t: dict[str, int] = {}
+    for t, m in msgs:
         try:
             entries = list(m["objects"])
         except (KeyError, TypeError):
@@ -109,7 +150,8 @@ def _parse_objects(msgs: list, keys: set[str], dropped: Counter) -> tuple[dict[s
                 continue
             first.setdefault(key, pose)
             last[key] = pose
-    return first, last
+            last_t[key] = int(t)
+    return first, last, last_t
 
 
 def _sim_times(state_t: np.ndarray, timing: str) -> np.ndarray:
@@ -129,21 +171,32 @@ def _command_times(cmd_t: np.ndarray, state_t: np.ndarray, sim_t: np.ndarray, ti
     return (cmd_t - state_t[0]).astype(float) / 1e9
 
 
+def _steps_ready(snapshot: tuple[int, bytes] | None, states: list, commands: list) -> str | None:
+    """Why "steps" timing cannot be used (None: it can)."""
+    if snapshot is None:
+        return f"the recording has no usable {SIM_SNAPSHOT}"
+    state_steps, command_steps = [s[5] for s in states], [c[3] for c in commands]
+    if None in state_steps or None in command_steps:
+        return f"not every {ROBOT_STATE} and {ROBOT_COMMAND} has its sim_step"
+    if min(state_steps + command_steps) < snapshot[0]:
+        return f"a {ROBOT_STATE} or {ROBOT_COMMAND} has a sim_step before the snapshot's"
+    if state_steps != sorted(state_steps):
+        return f"the sim_step of {ROBOT_STATE} goes back in time"
+    return None
+
+
 def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
     """Read a recording and build its replay plan; ReplayError if it cannot be replayed."""
     path = Path(path)
     if timing not in TIMINGS:
         raise ReplayError(f"timing must be one of {', '.join(TIMINGS)}, got {timing!r}")
     try:
-        episode = read_episode(path, topics=[ROBOT_COMMAND, ROBOT_STATE, OBJECT_STATES])
+        episode = read_episode(path, topics=[ROBOT_COMMAND, ROBOT_STATE, OBJECT_STATES, SIM_SNAPSHOT])
     except (UnfinishedRecordingError, NotRecordingError) as e:
         raise ReplayError(str(e)) from None
     except OSError as e:
         raise ReplayError(f"{path}: cannot read: {e}") from None
     recipe = recipe_of(episode.metadata, str(path))
-    if timing == "auto":
-        backend = episode.metadata.get("backend") or recipe.robot.backend
-        timing = "ticks" if backend == "sim_panda" else "log"
 
     dropped: Counter[str] = Counter()
     states = _parse_states(episode.topic(ROBOT_STATE), dropped)
@@ -152,16 +205,37 @@ def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
         raise ReplayError(f"{path}: fewer than 2 usable {ROBOT_STATE} messages: nothing to compare the replay with")
     if not commands:
         raise ReplayError(f"{path}: no usable {ROBOT_COMMAND} messages: nothing to replay")
+    snapshot = _parse_snapshot(episode.topic(SIM_SNAPSHOT), dropped)
+    not_steps = _steps_ready(snapshot, states, commands)
+    if timing == "auto":
+        backend = episode.metadata.get("backend") or recipe.robot.backend
+        timing = "steps" if not_steps is None else "ticks" if backend == "sim_panda" else "log"
+    elif timing == "steps" and not_steps is not None:
+        raise ReplayError(f"{path}: cannot replay by physics steps: {not_steps}")
     object_keys = set(recipe.object_keys)
     target_keys = {t.key for t in recipe.targets}
-    first, last = _parse_objects(episode.topic(OBJECT_STATES), object_keys | target_keys, dropped)
+    first, last, last_t = _parse_objects(episode.topic(OBJECT_STATES), object_keys | target_keys, dropped)
 
     state_t = np.array([s[0] for s in states], dtype=np.int64)
-    sim_t = _sim_times(state_t, timing)
-    cmd_t = _command_times(np.array([c[0] for c in commands], dtype=np.int64), state_t, sim_t, timing)
+    steps_plan: dict = {}
+    if timing == "steps":
+        dt = 1.0 / recipe.rates.physics_hz
+        ref_steps = np.array([s[5] for s in states], dtype=np.int64)
+        sim_t = (ref_steps - ref_steps[0]) * dt
+        commands.sort(key=lambda c: c[3])  # stable: the recorded order within a step
+        cmd_steps = np.array([c[3] for c in commands], dtype=np.int64)
+        cmd_t = (cmd_steps - ref_steps[0]) * dt
+        # an object state is logged in the tick of the robot state of the same (or the latest earlier) time
+        at = {k: max(0, int(np.searchsorted(state_t, t, side="right")) - 1) for k, t in last_t.items()}
+        steps_plan = {"snapshot": snapshot[1], "ref_steps": ref_steps,  # type: ignore[index]
+                      "final_object_steps": {k: int(ref_steps[i]) for k, i in at.items() if k in object_keys}}
+    else:
+        sim_t = _sim_times(state_t, timing)
+        cmd_t = _command_times(np.array([c[0] for c in commands], dtype=np.int64), state_t, sim_t, timing)
+        cmd_steps = [None] * len(commands)
     s0 = states[0]
     notes = []
-    if s0[3] is None:
+    if s0[3] is None and timing != "steps":
         notes.append("the first robot state has no usable joint positions: the arm starts at the recipe's home")
     missing = sorted(object_keys - first.keys())
     if missing:
@@ -176,8 +250,9 @@ def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
         start_joints=s0[3],
         start_joint_velocities=s0[4],
         start_gripper_width=s0[2],
-        commands=[Command(float(t), pose, w) for t, (_c, pose, w) in zip(cmd_t, commands)],
-        ref_t=sim_t,
+        commands=[Command(float(t), pose, w, None if k is None else int(k))
+                  for t, k, (_c, pose, w, _s) in zip(cmd_t, cmd_steps, commands)],
+        ref_t=np.asarray(sim_t, dtype=float),
         ref_ee=np.array([s[1] for s in states], dtype=float),
         ref_gripper=np.array([s[2] for s in states], dtype=float),
         final_objects={k: v for k, v in last.items() if k in object_keys},
@@ -187,4 +262,5 @@ def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
         targets_source="recording" if target_keys <= first.keys() else f"layout of seed {_seed(episode.metadata)}",
         dropped=dict(dropped),
         notes=notes,
+        **steps_plan,
     )

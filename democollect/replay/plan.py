@@ -23,11 +23,15 @@ class ReplayError(DemocollectError, ValueError):
 
 @dataclass(frozen=True)
 class Command:
-    """A command to re-issue: goal end-effector pose and gripper width, from sim time `t`."""
+    """A command to re-issue: goal end-effector pose and gripper width, from sim time `t`.
+
+    `step` (timing "steps"): re-issued once the sim has done this many physics steps.
+    """
 
     t: float
     pose: Pose
     gripper_width: float
+    step: int | None = None
 
 
 @dataclass
@@ -48,11 +52,17 @@ class ReplayPlan:
     ref_gripper: np.ndarray  # (n,) recorded gripper widths at ref_t
     final_objects: dict[str, Pose]  # each object's last recorded pose
     duration_s: float  # the replay runs to here
-    timing: str  # how command times were derived ("ticks", "log", "frames")
+    timing: str  # how command times were derived ("steps", "ticks", "log", "frames")
     label: str | None = None  # the recording's label, if any
     targets_source: str = "recording"  # where the target poses came from
     dropped: dict[str, int] = field(default_factory=dict)  # malformed messages left out, per stream
     notes: list[str] = field(default_factory=list)  # what the runner should report
+    # timing "steps" only: the sim's snapshot at the recording's start, the physics step of each
+    # recorded state (ref_t = (ref_steps - ref_steps[0]) * physics_dt), and the step of each
+    # object's last recorded pose
+    snapshot: bytes | None = None
+    ref_steps: np.ndarray | None = None
+    final_object_steps: dict[str, int] = field(default_factory=dict)
 
     @property
     def recorded_success(self) -> bool | None:
@@ -73,6 +83,17 @@ def pose_from_dict(d: object) -> Pose:
     if p.shape != (3,) or q.shape != (4,) or not (np.all(np.isfinite(p)) and np.all(np.isfinite(q))):
         raise ValueError("pose needs a finite position [3] and orientation [4]")
     return Pose(p, q)
+
+
+def exact_pose_from_dict(d: object) -> Pose:
+    """As `pose_from_dict`, but with the recorded floats kept exactly, for exact replays.
+
+    The station sent the arm these very floats; normalising the quaternion again may
+    change its last bits, and with them the physics.
+    """
+    pose_from_dict(d)  # checks shapes, finiteness and that the quaternion has a direction
+    position, orientation = d["position"], d["orientation"]  # type: ignore[index]
+    return Pose.trusted(np.asarray(position, dtype=float), np.asarray(orientation, dtype=float))
 
 
 def pose_from_row(v: np.ndarray) -> Pose:

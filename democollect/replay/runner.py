@@ -1,8 +1,12 @@
 """Run a replay plan in the sim workcell and measure how closely the sim follows the recording.
 
-The scene is the plan's recipe; objects and targets go to their recorded start poses,
+The scene is the plan's recipe. With a snapshot (timing "steps") the sim is put into the
+snapshot's state and stepped one physics step at a time: each command is re-issued when
+the step count reaches its step, each recorded state is compared at its own step, and
+each object's final pose is taken at the step of its last recorded pose — the recorded
+physics again, exactly. Otherwise objects and targets go to their recorded start poses,
 the arm's joints and the gripper are set to the first recorded state (set directly, at
-rest, before the clock starts). Then the clock runs: the physics advances (robot.advance,
+rest, before the clock starts), and the clock runs: the physics advances (robot.advance,
 whole physics steps) from one event to the next — a command to re-issue, a recorded
 robot state to compare with, a video frame to render — and at each recorded state time
 the sim's end-effector is compared with the recorded one. `speed` paces the wall clock
@@ -97,6 +101,14 @@ def _set_start(cell: Any, plan: ReplayPlan) -> None:
     robot.reset_clock()
 
 
+def _restore_start(cell: Any, plan: ReplayPlan) -> None:
+    """The sim's whole state at the recording's start, from the plan's snapshot."""
+    try:
+        cell.robot.restore_snapshot(plan.snapshot)
+    except ValueError as e:
+        raise ReplayError(f"{plan.source}: the recording's sim snapshot cannot be restored: {e}") from None
+
+
 class _Pacer:
     """Keeps sim time at `speed` times wall time (speed 0: no waiting)."""
 
@@ -135,14 +147,17 @@ def run_plan(
         raise ReplayError(f"{plan.source}: the recipe's scene cannot be built: {e}") from None
     writer = None
     try:
-        _set_start(cell, plan)
+        if plan.snapshot is not None:
+            _restore_start(cell, plan)
+        else:
+            _set_start(cell, plan)
         plan.targets = cell.target_poses()  # recorded ones, plus the layout's for any not recorded
         if video is not None:
             writer = Mp4Writer(video, fps=video_fps, width=spec.width, height=spec.height)
-        errors, grip_errors, n_commands = _run(cell, plan, pacer, writer, spec, video_fps)
+        run = _run_steps if plan.snapshot is not None else _run
+        errors, grip_errors, n_commands, final = run(cell, plan, pacer, writer, spec, video_fps)
         frames = writer.close().frames if writer is not None else 0
         writer = None
-        final = cell.object_poses()
         success = cell.is_success()
         details = [f"{'ok' if r.ok else 'no'}: {r.detail}" for r in evaluate_conditions(plan.recipe, cell.poses())]
     except VideoError as e:
@@ -177,8 +192,8 @@ def run_plan(
 
 
 def _run(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSpec | None,
-         video_fps: float) -> tuple[np.ndarray, np.ndarray, int]:
-    """The clock loop; returns per-state ee errors (m), gripper errors (m) and commands issued."""
+         video_fps: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Pose]]:
+    """The clock loop; returns per-state ee errors (m), gripper errors (m), commands issued, final object poses."""
     robot = cell.robot
     arm, grip = robot.arm, robot.gripper
     cmds = plan.commands
@@ -218,4 +233,53 @@ def _run(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSp
         robot.advance(max(0.0, nxt - t))
         t = nxt
         pacer.wait(t)
-    return errors, grip_errors, issued
+    return errors, grip_errors, issued, cell.object_poses()
+
+
+def _run_steps(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSpec | None,
+               video_fps: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Pose]]:
+    """The physics-step loop of timing "steps"; returns what `_run` returns.
+
+    At each step count: the commands of that step first, in recorded order (they drive
+    the physics from the next step on), then the recorded states of that step, the final
+    object poses due, the video frames due (frame k shows sim time k / fps after the
+    first recorded state); then one physics step.
+    """
+    robot = cell.robot
+    arm, grip = robot.arm, robot.gripper
+    cmds = plan.commands
+    ref_steps, n_ref = plan.ref_steps, plan.ref_steps.size
+    first, end = int(ref_steps[0]), int(ref_steps[-1])
+    dt = robot.physics_dt
+    errors = np.zeros(n_ref)
+    grip_errors = np.zeros(n_ref)
+    final_due = sorted(plan.final_object_steps.items(), key=lambda kv: kv[1])
+    final: dict[str, Pose] = {}
+    n_frames = int(np.floor(plan.duration_s * video_fps + 1e-9)) + 1 if writer is not None else 0
+    ci = ri = fi = oi = issued = 0
+    k = robot.sim_step
+    while True:
+        while ci < len(cmds) and cmds[ci].step <= k:
+            arm.go_to_pose(cmds[ci].pose)
+            grip.goto_gripper(cmds[ci].gripper_width)
+            ci += 1
+            issued += 1
+        while ri < n_ref and ref_steps[ri] <= k:
+            errors[ri] = float(np.linalg.norm(arm.get_pose().position - plan.ref_ee[ri]))
+            grip_errors[ri] = grip.get_gripper_width() - plan.ref_gripper[ri]
+            ri += 1
+        if oi < len(final_due) and final_due[oi][1] <= k:
+            poses = cell.object_poses()
+            while oi < len(final_due) and final_due[oi][1] <= k:
+                final[final_due[oi][0]] = poses[final_due[oi][0]]
+                oi += 1
+        t = (k - first) * dt
+        while fi < n_frames and fi / video_fps <= t + 1e-9:
+            writer.write(cell.render(spec))
+            fi += 1
+        if k >= end and ri >= n_ref and fi >= n_frames:
+            break
+        robot.step()
+        k += 1
+        pacer.wait((k - first) * dt)
+    return errors, grip_errors, issued, final

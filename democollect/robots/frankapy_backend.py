@@ -37,7 +37,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from democollect.geometry import Pose, quat_from_axis_angle, quat_to_matrix
+from democollect.geometry import Pose, quat_from_axis_angle
 from democollect.recipes import Recipe, RobotSpec
 from democollect.robots.base import Hand
 from democollect.robots.errors import BackendUnavailable
@@ -191,12 +191,6 @@ class FrankaPyArm:
     def tool_to_world(self, base_T_tool: Pose) -> Pose:
         """Our EE pose (world frame) for a FrankaPy tool pose (base frame)."""
         return self.world_T_base.compose(base_T_tool).compose(self.tool_T_ee)
-
-    def _rigid_transform(self, base_T_tool: Pose) -> Any:
-        return self._v.RigidTransform(
-            rotation=quat_to_matrix(base_T_tool.orientation), translation=np.array(base_T_tool.position, dtype=float),
-            from_frame=TOOL_FRAME, to_frame=WORLD_FRAME,
-        )
 
     # --- the Arm protocol -------------------------------------------------------------
     def go_to_pose(self, pose: Pose) -> None:

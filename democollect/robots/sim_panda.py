@@ -8,6 +8,11 @@ limits, and the joint motors track them in POSITION_CONTROL capped at the recipe
 measured to leave a ~2 mm bias at the goal (its rest-pose pull is not projected out);
 the closed loop here converges to well under a millimetre.
 
+`SimPandaBackend.sim_snapshot()` captures everything that decides the trajectory from
+then on and `restore_snapshot()` puts it back, so a replay can run the recorded physics
+again bit for bit (see the method's docstring for what is captured and why the live
+world is re-based on its own snapshot).
+
 The end-effector frame is the Panda's grasp-target link, between the fingertips; its z
 axis points out of the hand (down, when the gripper points at the table) and the
 fingers open along its y axis.
@@ -16,8 +21,12 @@ fingers open along its y axis.
 from __future__ import annotations
 
 import math
+import os
+import tempfile
+from typing import Any, Protocol
 
 import numpy as np
+import orjson
 
 from democollect.geometry import Pose
 from democollect.recipes import RobotSpec
@@ -36,6 +45,11 @@ DAMPING = 0.01  # damped-least-squares lambda
 NULLSPACE_GAIN = 0.5
 POSITION_GAIN = 0.1  # pybullet's default kp of the joint position motors
 _ZERO3 = [0.0, 0.0, 0.0]
+# A snapshot is this line, a JSON line (the Python-side state), then pybullet's .bullet bytes.
+SNAPSHOT_FORMAT = "democollect.sim_panda/1"
+_SNAPSHOT_MAGIC = SNAPSHOT_FORMAT.encode("ascii")
+_SNAPSHOT_KEYS = {"physics_hz", "ik_hz", "bodies", "time", "steps", "accumulator", "ik_phase", "arm", "gripper",
+                  "world"}
 
 
 def _finite(x: np.ndarray, what: str) -> np.ndarray:
@@ -125,6 +139,21 @@ class SimPandaArm:
     def goal(self) -> Pose | None:
         """The goal being tracked (None before the first go_to_pose / reset)."""
         return self._goal
+
+    # --- snapshots --------------------------------------------------------------------
+    def snapshot_state(self) -> dict[str, Any]:
+        """What control() reads besides the pybullet state: the goal and the joint motor targets."""
+        goal = None if self._goal is None else [self._goal.position.tolist(), self._goal.orientation.tolist()]
+        return {"goal": goal, "targets": self._targets.tolist()}
+
+    def restore_state(self, state: dict[str, Any]) -> None:
+        """Put back `snapshot_state()`, bit for bit, and re-issue the motor targets (pybullet does not save them)."""
+        goal = state["goal"]
+        if goal is None:
+            self._goal = None
+        else:  # trusted: re-normalising the quaternion could change its last bits
+            self._set_goal(Pose.trusted(np.asarray(goal[0], dtype=float), np.asarray(goal[1], dtype=float)))
+        self._set_targets(np.asarray(state["targets"], dtype=float))  # already inside the limits: unchanged
 
     # --- driven by the backend --------------------------------------------------------
     def reset(self) -> None:
@@ -227,6 +256,15 @@ class SimPandaGripper:
         """The goal width being tracked."""
         return self._goal
 
+    def snapshot_state(self) -> dict[str, Any]:
+        """The goal width (the finger motors' target)."""
+        return {"goal": self._goal}
+
+    def restore_state(self, state: dict[str, Any]) -> None:
+        """Put back `snapshot_state()` and re-issue the finger motor targets."""
+        self._goal = float(state["goal"])
+        self._command()
+
     def reset(self, width: float | None = None) -> None:
         """Put the fingers at `width` (default fully open), at rest."""
         self._goal = self.max_width if width is None else min(max(float(width), 0.0), self.max_width)
@@ -239,6 +277,19 @@ class SimPandaGripper:
             self._c.setJointMotorControl2(
                 self._body, j, self._c.POSITION_CONTROL, targetPosition=self._goal / 2.0, force=self.force, maxVelocity=self.speed
             )
+
+
+class SimWorld(Protocol):
+    """The scene around the backend, as a snapshot needs it (the sim Workcell that built the world)."""
+
+    def rebuild_world(self) -> None:
+        """Clear the pybullet world and build the same bodies again, in the same order, unplaced."""
+
+    def world_state(self) -> dict[str, Any]:
+        """The scene's Python-side state (JSON-able), for a snapshot."""
+
+    def set_world_state(self, state: dict[str, Any]) -> None:
+        """Put back `world_state()`."""
 
 
 class SimPandaBackend:
@@ -268,6 +319,7 @@ class SimPandaBackend:
         self.steps = 0  # physics steps since reset
         self._accumulator = 0.0
         self._ik_phase = 1.0
+        self.world: SimWorld | None = None  # set by the workcell; snapshots need it
 
     def _load(self) -> int:
         base = self.spec.base_pose.to_pose()
@@ -321,6 +373,99 @@ class SimPandaBackend:
         self._c.stepSimulation()
         self.steps += 1
         self.time = self.steps * self.physics_dt
+
+    # --- snapshots ------------------------------------------------------------------
+    @property
+    def sim_step(self) -> int:
+        """Physics steps done since the last reset or reset_clock (a command applied now acts from the next one)."""
+        return self.steps
+
+    def sim_snapshot(self) -> bytes:
+        """Everything that decides the trajectory from now on, as bytes for `restore_snapshot`.
+
+        pybullet's own state (its .bullet file: poses and velocities of every body and
+        joint, contact manifolds with their warm-start impulses) and the Python side that
+        step() and control() read: arm goal and joint motor targets, gripper goal, IK
+        phase, step count, clock, and the workcell's (target poses). Motor targets are not
+        in pybullet's file; restore re-issues them.
+
+        pybullet cannot put back all a world carries from step to step (sleep timers,
+        world-frame inertia, broadphase pairs), and those change the trajectory. So this
+        world is re-based on its own snapshot: rebuilt and restored exactly as a replay
+        restores it, and the two run on from the same state bit for bit. The rebuild
+        costs about 0.1 s (loading the Panda): take snapshots at recording start, between
+        physics steps, not inside a control tick.
+        """
+        state = {
+            "format": SNAPSHOT_FORMAT,
+            "physics_hz": self.physics_hz,
+            "ik_hz": self.ik_hz,
+            "bodies": self._c.getNumBodies(),
+            "time": self.time,
+            "steps": self.steps,
+            "accumulator": self._accumulator,
+            "ik_phase": self._ik_phase,
+            "arm": self.arm.snapshot_state(),
+            "gripper": self.gripper.snapshot_state(),
+            "world": self._require_world().world_state(),
+        }
+        with tempfile.TemporaryDirectory(prefix="democollect-snapshot-") as tmp:
+            path = os.path.join(tmp, "state.bullet")
+            self._c.saveBullet(path)
+            with open(path, "rb") as f:
+                bullet = f.read()
+        data = b"\n".join([_SNAPSHOT_MAGIC, orjson.dumps(state), bullet])
+        self.restore_snapshot(data)
+        return data
+
+    def restore_snapshot(self, data: bytes) -> None:
+        """Put the world and this backend into the state `sim_snapshot()` captured.
+
+        The world is rebuilt first (the workcell's bodies, same recipe), so any workcell
+        of the snapshot's recipe will do. Raises ValueError for bytes that are not a
+        snapshot of this scene (if pybullet itself refuses them, the world is left
+        rebuilt and unplaced: reset it).
+        """
+        parts = bytes(data).split(b"\n", 2)
+        if len(parts) != 3 or not parts[0].startswith(b"democollect."):
+            raise ValueError("not a sim_panda snapshot")
+        magic, header, bullet = parts
+        if magic != _SNAPSHOT_MAGIC:
+            raise ValueError(f"snapshot format {magic[:40].decode('ascii', 'replace')!r}, expected {SNAPSHOT_FORMAT!r}")
+        try:
+            state = orjson.loads(header)
+        except orjson.JSONDecodeError:
+            state = None
+        if not isinstance(state, dict) or not _SNAPSHOT_KEYS <= state.keys():
+            raise ValueError("a sim_panda snapshot with a malformed header")
+        rates, bodies = (state["physics_hz"], state["ik_hz"]), state["bodies"]
+        if rates != (self.physics_hz, self.ik_hz):
+            raise ValueError(f"snapshot taken at physics_hz {rates[0]}, ik_hz {rates[1]}; "
+                             f"this sim runs at {self.physics_hz}, {self.ik_hz}")
+        if self._c.getNumBodies() != bodies:  # a rebuild makes the same bodies again
+            raise ValueError(f"snapshot of a scene with {bodies} bodies; this one has {self._c.getNumBodies()}")
+        world = self._require_world()
+        world.rebuild_world()
+        with tempfile.TemporaryDirectory(prefix="democollect-snapshot-") as tmp:
+            path = os.path.join(tmp, "state.bullet")
+            with open(path, "wb") as f:
+                f.write(bullet)
+            try:
+                self._c.restoreState(fileName=path)
+            except Exception as e:  # noqa: BLE001 - pybullet.error
+                raise ValueError(f"pybullet could not restore the snapshot: {e}") from None
+        self.arm.restore_state(state["arm"])
+        self.gripper.restore_state(state["gripper"])
+        self.time = float(state["time"])
+        self.steps = int(state["steps"])
+        self._accumulator = float(state["accumulator"])
+        self._ik_phase = float(state["ik_phase"])
+        world.set_world_state(state["world"])
+
+    def _require_world(self) -> SimWorld:
+        if self.world is None:
+            raise RuntimeError("snapshots need the workcell that built this backend's world (backend.world)")
+        return self.world
 
     def close(self) -> None:
         """Disconnect the simulation (safe to call twice)."""

@@ -6,7 +6,7 @@ for tests, tools and other end-effectors. See docs/safety.md.
 
 from democollect.safety.deadman import Deadman
 from democollect.safety.ee_polytope import PANDA_FINGER_VERTICES, PANDA_HAND_VERTICES, EEPolytope
-from democollect.safety.filter import LAG_S, OUTCOMES, STATES, SafetyDecision, SafetyFilter
+from democollect.safety.filter import LAG_S, OUTCOMES, STATES, FilterState, Outcome, SafetyDecision, SafetyFilter
 from democollect.safety.motion_limits import JumpRule, MotionLimits
 from democollect.safety.path import Config
 from democollect.safety.walls import PathResult, WallCheck, WallGuard
@@ -20,6 +20,8 @@ __all__ = [
     "LAG_S",
     "MotionLimits",
     "OUTCOMES",
+    "FilterState",
+    "Outcome",
     "PANDA_FINGER_VERTICES",
     "PANDA_HAND_VERTICES",
     "PathResult",

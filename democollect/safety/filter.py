@@ -21,6 +21,8 @@ link_timeout), 'paused' (holding; goals are ignored). See docs/safety.md.
 
 from __future__ import annotations
 
+from enum import StrEnum
+
 import math
 from dataclasses import dataclass, field
 
@@ -33,21 +35,33 @@ from democollect.safety.path import Config
 from democollect.safety.walls import PathResult, WallCheck, WallGuard
 from democollect.safety.workspace import Workspace
 
-#: Every outcome a SafetyDecision can have.
-OUTCOMES = (
-    "accepted",  # goal inside the walls; the command heads for it
-    "limited",  # accepted, but the command is more than LAG_S behind it at the speed limits
-    "clamped",  # goal (or the path to it) crosses a wall; the command stops at the last safe pose
-    "rejected_wall",  # goal crosses a wall (mode reject); the last safe goal stays
-    "rejected_jump",  # goal jumped (or is far from the held pose); holding until re-engaged
-    "rejected_invalid",  # goal not finite; ignored
-    "held_link_lost",  # no goal for link_timeout: holding
-    "held_paused",  # paused, or a goal arrived while paused: holding
-    "unpaused",  # pause released: holding until re-engaged
-    "reengaged",  # a goal near the held pose: following again
-    "reset",  # reset to the robot's pose: holding until re-engaged
-)
-STATES = ("engaged", "waiting_reengage", "link_lost", "paused")
+class Outcome(StrEnum):
+    """Every outcome a SafetyDecision can have (recorded as its value)."""
+
+    ACCEPTED = "accepted"  # goal inside the walls; the command heads for it
+    LIMITED = "limited"  # accepted, but the command is more than LAG_S behind it at the speed limits
+    CLAMPED = "clamped"  # goal (or the path to it) crosses a wall; the command stops at the last safe pose
+    REJECTED_WALL = "rejected_wall"  # goal crosses a wall (mode reject); the last safe goal stays
+    REJECTED_JUMP = "rejected_jump"  # goal jumped (or is far from the held pose); holding until re-engaged
+    REJECTED_INVALID = "rejected_invalid"  # goal not finite; ignored
+    HELD_LINK_LOST = "held_link_lost"  # no goal for link_timeout: holding
+    HELD_PAUSED = "held_paused"  # paused, or a goal arrived while paused: holding
+    UNPAUSED = "unpaused"  # pause released: holding until re-engaged
+    REENGAGED = "reengaged"  # a goal near the held pose: following again
+    RESET = "reset"  # reset to the robot's pose: holding until re-engaged
+
+
+class FilterState(StrEnum):
+    """The safety filter's state (recorded as its value)."""
+
+    ENGAGED = "engaged"
+    WAITING_REENGAGE = "waiting_reengage"
+    LINK_LOST = "link_lost"
+    PAUSED = "paused"
+
+
+OUTCOMES = tuple(o.value for o in Outcome)
+STATES = tuple(s.value for s in FilterState)
 
 #: A goal counts as 'limited' when the command is this far behind it (in seconds at the limits).
 LAG_S = 0.05
@@ -81,7 +95,7 @@ class SafetyDecision:
 
     t_s: float
     seq: int
-    outcome: str
+    outcome: Outcome
     reason: str
     goal_pose: Pose
     goal_width: float
@@ -90,7 +104,7 @@ class SafetyDecision:
     violating_vertices: list[list[float]] = field(default_factory=list)  # world points outside, (k, 3)
     violated_walls: list[int] = field(default_factory=list)  # wall indices (Workspace order)
     vertex_indices: list[int] = field(default_factory=list)  # polytope indices of violating_vertices
-    state: str = "engaged"  # filter state after the decision
+    state: FilterState = FilterState.ENGAGED  # filter state after the decision
     target_pose: Pose | None = None  # the goal the command now heads for (after clamping)
     target_width: float | None = None
 
@@ -103,9 +117,9 @@ class SafetyDecision:
         return {
             "t_s": _json_float(self.t_s),
             "seq": int(self.seq),
-            "outcome": self.outcome,
+            "outcome": str(self.outcome),
             "reason": self.reason,
-            "state": self.state,
+            "state": str(self.state),
             "goal_pose": _pose_dict(self.goal_pose),
             "goal_width": _json_float(self.goal_width),
             "command_pose": _pose_dict(self.command_pose),
@@ -139,7 +153,7 @@ class SafetyFilter:
         self.jumps = JumpRule.from_spec(safety)
         self.deadman = Deadman(safety.link_timeout)
         self.gripper_max_width = float(gripper_max_width)
-        self._state = "waiting_reengage"
+        self._state = FilterState.WAITING_REENGAGE
         self._cmd: Config | None = None
         self._target: Config | None = None
         self._at_target = True
@@ -168,7 +182,7 @@ class SafetyFilter:
         return self._target.pose(), self._target.w
 
     @property
-    def state(self) -> str:
+    def state(self) -> FilterState:
         """'engaged' | 'waiting_reengage' | 'link_lost' | 'paused'."""
         return self._state
 
@@ -198,7 +212,7 @@ class SafetyFilter:
         self._hold()
         self._t = now_s
         self._prev_goal = None
-        self._state = "waiting_reengage"
+        self._state = FilterState.WAITING_REENGAGE
         self.deadman.arm(now_s)
         reason = f"reset at the robot's pose; {self._reengage_hint()}"
         if not chk.safe:
@@ -206,7 +220,7 @@ class SafetyFilter:
                 f"; the pose is outside walls {self._names(chk.wall_indices)} by up to {chk.worst * 1000:.1f} mm:"
                 " commands may only move back inside until it is"
             )
-        return self._decision(now_s, "reset", reason, cfg, chk)
+        return self._decision(now_s, Outcome.RESET, reason, cfg, chk)
 
     def on_goal(self, goal: Pose, gripper_width: float, now_s: float, seq: int) -> SafetyDecision:
         """A fresh goal from the headset: decide, update the command, and report the decision."""
@@ -218,32 +232,32 @@ class SafetyFilter:
             held = self._target
             assert held is not None
             reason = "goal position or width is not finite"
-            return self._decision(now_s, "rejected_invalid", reason, held, None, goal, float(gripper_width))
+            return self._decision(now_s, Outcome.REJECTED_INVALID, reason, held, None, goal, float(gripper_width))
         raw_width = float(gripper_width)
         g = Config.from_pose(goal, self._clip_width(raw_width))
         prefix = ""
-        if self._state in ("engaged", "waiting_reengage") and self.deadman.expired(now_s):
+        if self._state in (FilterState.ENGAGED, FilterState.WAITING_REENGAGE) and self.deadman.expired(now_s):
             prefix = f"link was silent for {self.deadman.silent_for(now_s):.3f} s (> {self.deadman.timeout} s); "
             self._advance(now_s)
             self._hold()
-            self._state = "link_lost"
+            self._state = FilterState.LINK_LOST
         self.deadman.feed(now_s)
 
         chk: WallCheck | None = None
-        if self._state == "paused":
-            outcome, reason = "held_paused", "paused: goal ignored"
-        elif self._state in ("waiting_reengage", "link_lost"):
+        if self._state == FilterState.PAUSED:
+            outcome, reason = Outcome.HELD_PAUSED, "paused: goal ignored"
+        elif self._state in (FilterState.WAITING_REENGAGE, FilterState.LINK_LOST):
             near, d, a = self.jumps.near(g, self._require())
             if near:
-                self._state = "engaged"
+                self._state = FilterState.ENGAGED
                 wall_outcome, wall_reason, chk = self._apply_walls(g)
-                outcome = "reengaged"
+                outcome = Outcome.REENGAGED
                 reason = f"goal within {d * 1000:.0f} mm / {math.degrees(a):.0f} deg of the held pose: re-engaged"
-                if wall_outcome != "accepted":
+                if wall_outcome != Outcome.ACCEPTED:
                     reason += f"; {wall_reason}"
             else:
-                self._state = "waiting_reengage"
-                outcome = "rejected_jump"
+                self._state = FilterState.WAITING_REENGAGE
+                outcome = Outcome.REJECTED_JUMP
                 reason = f"goal {d * 1000:.0f} mm / {math.degrees(a):.0f} deg from the held pose; "
                 reason += self._reengage_hint()
         else:
@@ -252,8 +266,8 @@ class SafetyFilter:
             if jump or far:
                 self._advance(now_s)
                 self._hold()
-                self._state = "waiting_reengage"
-                outcome = "rejected_jump"
+                self._state = FilterState.WAITING_REENGAGE
+                outcome = Outcome.REJECTED_JUMP
                 limit = f"{self.jumps.jump_threshold * 1000:.0f} mm"
                 why = (
                     f"goal jumped {d * 1000:.0f} mm / {math.degrees(a):.0f} deg from the previous goal"
@@ -268,10 +282,10 @@ class SafetyFilter:
 
         blocked = self._advance(now_s)
         if blocked is not None:
-            outcome = "clamped" if outcome in ("accepted", "limited", "clamped") else outcome
+            outcome = Outcome.CLAMPED if outcome in (Outcome.ACCEPTED, Outcome.LIMITED, Outcome.CLAMPED) else outcome
             reason = (reason + "; " if reason else "") + self._blocked_reason(blocked)
-        elif outcome == "accepted" and self._lagging():
-            outcome = "limited"
+        elif outcome == Outcome.ACCEPTED and self._lagging():
+            outcome = Outcome.LIMITED
             reason = "speed limits: the command is behind the goal"
         if chk is None:
             chk = self.guard.check_config(g)
@@ -281,17 +295,17 @@ class SafetyFilter:
         """Continue the rate-limited approach; fire the deadman. A decision when something was decided."""
         self._require()
         now_s = self._now(now_s)
-        if self._state != "link_lost" and self.deadman.fire(now_s):
+        if self._state != FilterState.LINK_LOST and self.deadman.fire(now_s):
             self._advance(now_s)
             self._hold()
-            if self._state != "paused":
-                self._state = "link_lost"
+            if self._state != FilterState.PAUSED:
+                self._state = FilterState.LINK_LOST
             silent = self.deadman.silent_for(now_s)
             reason = f"no goal for {silent:.3f} s (link_timeout {self.deadman.timeout} s): holding"
-            return self._decision(now_s, "held_link_lost", reason, self._target, None)
+            return self._decision(now_s, Outcome.HELD_LINK_LOST, reason, self._target, None)
         blocked = self._advance(now_s)
         if blocked is not None:
-            return self._decision(now_s, "clamped", self._blocked_reason(blocked), self._target, None)
+            return self._decision(now_s, Outcome.CLAMPED, self._blocked_reason(blocked), self._target, None)
         return None
 
     def set_paused(self, paused: bool, now_s: float) -> SafetyDecision | None:
@@ -299,16 +313,16 @@ class SafetyFilter:
         self._require()
         now_s = self._now(now_s)
         blocked = self._advance(now_s)  # time passes for the approach either way
-        if paused == (self._state == "paused"):
+        if paused == (self._state == FilterState.PAUSED):
             if blocked is not None:
-                return self._decision(now_s, "clamped", self._blocked_reason(blocked), self._target, None)
+                return self._decision(now_s, Outcome.CLAMPED, self._blocked_reason(blocked), self._target, None)
             return None
         self._hold()
         if paused:
-            self._state = "paused"
-            return self._decision(now_s, "held_paused", "paused by the operator: holding", self._target, None)
-        self._state = "link_lost" if self.deadman.tripped else "waiting_reengage"
-        return self._decision(now_s, "unpaused", f"un-paused: {self._reengage_hint()}", self._target, None)
+            self._state = FilterState.PAUSED
+            return self._decision(now_s, Outcome.HELD_PAUSED, "paused by the operator: holding", self._target, None)
+        self._state = FilterState.LINK_LOST if self.deadman.tripped else FilterState.WAITING_REENGAGE
+        return self._decision(now_s, Outcome.UNPAUSED, f"un-paused: {self._reengage_hint()}", self._target, None)
 
     # -- internals ----------------------------------------------------------------------
 
@@ -347,19 +361,19 @@ class SafetyFilter:
         chk = self.guard.check_config(g)
         if chk.safe:
             self._set_target(g, True)
-            return "accepted", "", chk
+            return Outcome.ACCEPTED, "", chk
         where = f"goal puts {len(chk.vertex_indices)} point(s) outside {self._names(chk.wall_indices)}"
         if self.mode == "reject":
             kept = "the last safe goal" if self._target_safe else "the held pose"
-            return "rejected_wall", f"{where}: kept {kept}", chk
+            return Outcome.REJECTED_WALL, f"{where}: kept {kept}", chk
         start = self._target
         assert start is not None
         if not self._target_safe:
-            return "rejected_wall", f"{where}: kept the held pose (clamp needs a start inside the walls)", chk
+            return Outcome.REJECTED_WALL, f"{where}: kept the held pose (clamp needs a start inside the walls)", chk
         res = self.guard.slide(start, g)
         self._set_target(res.config, True)
         how = f"stopped at the last safe pose on the way (fraction {res.fraction:.3f}), slid along the wall"
-        return "clamped", f"{where}: {how}", chk
+        return Outcome.CLAMPED, f"{where}: {how}", chk
 
     def _advance(self, now_s: float) -> PathResult | None:
         """Move the command towards the target for the time since the last step.
@@ -424,7 +438,7 @@ class SafetyFilter:
     def _decision(
         self,
         now_s: float,
-        outcome: str,
+        outcome: Outcome,
         reason: str,
         goal: Config,
         chk: WallCheck | None,

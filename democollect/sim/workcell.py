@@ -3,10 +3,14 @@ and its targets (translucent, visual-only boxes).
 
 Reproducible: `reset(seed)` builds the world anew (about 0.1 s) and places everything from
 a layout drawn from the seed, so the same seed and the same commands give the same
-trajectory bit for bit.
+trajectory bit for bit. The workcell is also the robot's `SimWorld`: a snapshot of the
+robot (`robot.sim_snapshot()`) holds the target poses too, and restoring one rebuilds
+this world first.
 """
 
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 
@@ -55,6 +59,7 @@ class Workcell:
         self._build_table()
         if self.robot is None:
             self.robot = SimPandaBackend(c, self.recipe.robot, self.recipe.rates.physics_hz, self._ik_hz)
+            self.robot.world = self
         else:
             self.robot.reload()  # the same backend object: callers may hold on to it
         self._object_ids = {o.key: self._add_block(o.size, o.color, o.mass, o.friction) for o in self.recipe.objects}
@@ -131,6 +136,23 @@ class Workcell:
         c.resetBasePositionAndOrientation(body, pose.position.tolist(), pose.orientation.tolist())
         c.resetBaseVelocity(body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
         c.changeDynamics(body, -1, activationState=c.ACTIVATION_STATE_WAKE_UP)
+
+    # --- the robot's SimWorld (snapshots) -----------------------------------------------
+    def rebuild_world(self) -> None:
+        """Clear the world and build the same bodies again, unplaced (a snapshot restore places them)."""
+        self._build()
+        self._fresh = False  # the next reset builds anew, as after any episode
+
+    def world_state(self) -> dict[str, Any]:
+        """The target poses (pybullet holds every body's pose; the workcell keeps the targets' too)."""
+        return {"targets": {key: pose.to_list() for key, pose in self._targets.items()}}
+
+    def set_world_state(self, state: dict[str, Any]) -> None:
+        """Put back `world_state()` (the target bodies themselves are in pybullet's snapshot)."""
+        self._targets = {
+            key: Pose.trusted(np.asarray(v[:3], dtype=float), np.asarray(v[3:], dtype=float))
+            for key, v in state["targets"].items()
+        }
 
     @property
     def time(self) -> float:

@@ -12,7 +12,6 @@ live, and a stop press from the headset ends it.
 from __future__ import annotations
 
 import queue
-import time
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -23,7 +22,8 @@ from democollect.episodes import channels as ch
 from democollect.episodes.recorder import Recorder, RecordingSummary
 from democollect.errors import DemocollectError
 from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus, LinkState
-from democollect.teleop import TeleopStation
+from democollect.core.station import StationCore
+from democollect.episodes.mcap_tap import McapTap
 
 COMMANDS = ("start_stop", "success", "failure", "discard", "pause", "quit")
 STATUS_INTERVAL_S = 0.2  # how often the status view gets a snapshot (and on every state change)
@@ -55,6 +55,7 @@ class EpisodeResult:
     duration_s: float
     reason: str
     recording: RecordingSummary | None = None
+    success_details: list[str] = field(default_factory=list)  # the recipe's conditions at the end (sim)
 
 
 @dataclass
@@ -76,17 +77,18 @@ class RecordingFailed(DemocollectError, RuntimeError):
 
 
 class EpisodeManager:
-    """Runs a recording session on a TeleopStation."""
+    """Runs a recording session on the station core, through its public methods only."""
 
     def __init__(
         self,
-        station: TeleopStation,
+        station: StationCore,
         config: SessionConfig,
         on_event: Callable[[str], None] | None = None,
         should_stop: Callable[[], bool] | None = None,
         on_status: Callable[[dict], None] | None = None,
     ) -> None:
         self.station = station
+        self.clock = station.clock
         self.recipe = station.recipe
         self.config = config
         self.on_event = on_event or (lambda _msg: None)
@@ -128,10 +130,10 @@ class EpisodeManager:
             "elapsed_s": self.elapsed_s,
             "loop_hz": st.stats.rate_hz(),
             "link": st.link_state.name.lower(),
-            "peer": "{}:{}".format(*st.endpoint.peer) if st.endpoint.peer else None,
+            "peer": "{}:{}".format(*st.peer) if st.peer else None,
             "paused": st.paused,
             "wall_hits": st.stats.wall_hits,
-            "objects": sum(1 for o in st._objects if o.visible),
+            "objects": sum(1 for o in st.objects() if o.visible),
             "goals": st.stats.goals_received,
             "kept": len(self.summary.kept),
         }
@@ -139,7 +141,7 @@ class EpisodeManager:
     @property
     def elapsed_s(self) -> float:
         """Time into the current recording (0 when not recording)."""
-        return time.monotonic() - self._started if self.state == EpisodeState.RECORDING else 0.0
+        return self.clock.now() - self._started if self.state == EpisodeState.RECORDING else 0.0
 
     # --- the session ---------------------------------------------------------------------
 
@@ -216,7 +218,7 @@ class EpisodeManager:
         self.index = len(self.summary.episodes) + 1
         stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
         self._label = None
-        self._started = time.monotonic()
+        self._started = self.clock.now()
         self.state = EpisodeState.RECORDING
         if not self.config.record:
             self._path = None
@@ -224,11 +226,8 @@ class EpisodeManager:
             return
         self._path = self.task_dir / f"episode_{self.index:04d}_{stamp}.mcap"
         self._recorder = Recorder(self._path, self._start_metadata())
-        st = self.station
-        st.sink = self._recorder
-        t_ns = time.time_ns()
-        self._recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", self.index), t_ns)
-        st.log_recording_start(t_ns)
+        self._recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", self.index), self.clock.time_ns())
+        self.station.begin_recording(McapTap(self._recorder, self.recipe, self.station.rig.cameras))
         self.on_event(f"episode {self.index}: recording to {self._path}")
 
     def _stop(self, reason: str) -> None:
@@ -239,8 +238,8 @@ class EpisodeManager:
             reason += f"; labelled {label} by the recipe's success condition"
         if label is None:
             self._awaiting_label = True
-            self.station.sink = None
-            self.state = EpisodeState.SAVING
+            self.station.end_recording()
+            self.state = EpisodeState.AWAITING_LABEL
             self.on_event(f"episode {self.index}: stopped ({reason}); press y (success), n (failure) or d (discard)")
             return
         self._finish(label, reason)
@@ -249,11 +248,11 @@ class EpisodeManager:
         rec, path = self._recorder, self._path
         self._awaiting_label = False
         self.state = EpisodeState.IDLE
-        duration = time.monotonic() - self._started
-        self.station.sink = None
+        duration = self.clock.now() - self._started
+        self.station.end_recording()
         summary = None
         if rec is not None:
-            t_ns = time.time_ns()
+            t_ns = self.clock.time_ns()
             if label in ("success", "failure"):
                 rec.log(ch.EPISODE_EVENT, streams.episode_event("label", self.index, label, reason), t_ns)
             rec.log(ch.EPISODE_EVENT, streams.episode_event("stop", self.index, label if label in ("success", "failure") else None, reason), t_ns)
@@ -262,7 +261,9 @@ class EpisodeManager:
         if label == "discarded" and path is not None:
             path.unlink(missing_ok=True)
             path = None
-        self.summary.episodes.append(EpisodeResult(self.index, path, label, duration, reason, summary))
+        details = self.station.rig.success_details
+        self.summary.episodes.append(EpisodeResult(self.index, path, label, duration, reason, summary,
+                                                   details() if details is not None else []))
         self.on_event(f"episode {self.index}: {label} after {duration:.1f} s ({reason})")
         if reset:
             self._reset_scene()
@@ -281,15 +282,15 @@ class EpisodeManager:
         """Put the scene back and let the reset time pass (the loop keeps serving the headset)."""
         st = self.station
         self.state = EpisodeState.RESETTING
-        st.accepting_goals = False
+        st.accept_goals(False)
         self._publish_status()
         episode_seed = self.config.seed + len(self.summary.episodes)
         st.rig.reset(episode_seed)
         st.reset_robot_reference()
-        end = time.monotonic() + (0.0 if first else self.reset_time_s)
-        while time.monotonic() < end and not self.should_stop():
+        end = self.clock.now() + (0.0 if first else self.reset_time_s)
+        while self.clock.now() < end and not self.should_stop():
             st.step(end)
-        st.accepting_goals = True
+        st.accept_goals(True)
         st.reset_robot_reference()
         self.state = EpisodeState.IDLE
         self._publish_status()
@@ -298,7 +299,7 @@ class EpisodeManager:
         """The episode status the headset sees; the status view's snapshot a few times a second."""
         last = self.summary.episodes[-1].label if self.summary.episodes else None
         recording = self.state == EpisodeState.RECORDING
-        self.station.episode = EpisodeStatus(
+        self.station.publish_episode(EpisodeStatus(
             state=self.state,
             # the current episode while recording, else the next one (the last one when done)
             index=len(self.summary.episodes) + (0 if self.state == EpisodeState.DONE else 1),
@@ -307,8 +308,8 @@ class EpisodeManager:
             label=EpisodeLabel.NONE if recording else _LABELS.get(last, EpisodeLabel.NONE),
             paused=self.station.paused,
             link=self.station.link_state,
-        )
-        now = time.monotonic()
+        ))
+        now = self.clock.now()
         if self.on_status is not None and (now - self._last_status >= STATUS_INTERVAL_S or self.state != self._status_state):
             self._last_status, self._status_state = now, self.state
             self.on_status(self.status())
@@ -324,5 +325,5 @@ class EpisodeManager:
             "democollect_version": __version__,
             "backend": self.recipe.robot.backend,
             "headset": c.headset,
-            "start_time_ns": str(time.time_ns()),
+            "start_time_ns": str(self.clock.time_ns()),
         }

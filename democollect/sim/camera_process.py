@@ -61,9 +61,12 @@ def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multipro
 class SimCameraProcess:
     """The recipe's sim cameras, rendered from snapshots in a child process."""
 
-    def __init__(self, recipe: Recipe, snapshot: Callable[[], SceneSnapshot]) -> None:
+    def __init__(self, recipe: Recipe, snapshot: Callable[[], SceneSnapshot], lockstep: bool = False) -> None:
+        """`lockstep`: a capture waits for the previous one instead of skipping (a sim clock
+        has no deadline, and every frame due should be rendered)."""
         self.specs: dict[str, CameraSpec] = {s.name: s for s in recipe.cameras}
         self._snapshot = snapshot
+        self.lockstep = lockstep
         self.skipped = 0
         self._busy = False
         self._ready: list[CameraFrame] = []
@@ -86,6 +89,8 @@ class SimCameraProcess:
 
     def capture(self, t_ns: int, names: list[str]) -> bool:
         """Ask for frames of `names` showing the scene now; False (skipped) while busy."""
+        if self._busy and self.lockstep and not self._conn.poll(READY_TIMEOUT_S):
+            raise RuntimeError(f"the sim camera renderer gave no frame for {READY_TIMEOUT_S:.0f} s")
         self._receive()
         if self._busy:
             self.skipped += 1

@@ -1,0 +1,42 @@
+"""The station core's transport seam: what the core needs of the headset link.
+
+`link.endpoint.StationEndpoint` is one: over UDP (live) or over an in-memory pipe
+(`link.endpoint.in_process_link`, for sim runs and tests). A new transport (WebSocket,
+another wire protocol) is a new implementation of this, not a new loop.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from democollect.link.messages import HeadsetFrame, StationUpdate
+
+Address = tuple[str, int]
+
+
+class Transport(Protocol):
+    """Headset frames in, station updates out; never blocks except in `wait_readable`."""
+
+    @property
+    def peer(self) -> Address | None:
+        """The headset updates go to (None: none heard yet)."""
+
+    @property
+    def last_receive_time(self) -> float | None:
+        """Clock time of the latest message delivered."""
+
+    @property
+    def stats(self):  # noqa: ANN201 - link.stats.LinkStats
+        """Link counters (`counters()` is what is recorded)."""
+
+    def poll(self) -> list[HeadsetFrame]:
+        """The frames completed since the last poll, oldest first; bad input is counted, not raised."""
+
+    def send(self, msg: StationUpdate) -> int:
+        """Send to the peer; bytes sent (0 when there is none)."""
+
+    def wait_readable(self, timeout_s: float) -> bool:
+        """Block up to `timeout_s` for input; True when some is pending."""
+
+    def close(self) -> None:
+        """Release it."""

@@ -1,0 +1,189 @@
+"""Run a teleop, recording or sim session: a station (stations.py) under the episode manager.
+
+Every session runs the one station core (core/station.py) under the episode manager;
+what differs is its clock and its transport:
+
+- `record` / `teleop`: wall clock, UDP. With `headset="sim"` a simulated headset runs in
+  a thread of this process and talks to the station only through UDP on loopback, as a
+  real headset would.
+- `sim` (`run_sim`): sim clock, the link over an in-process pipe, the simulated headset
+  driven by the clock: the same loop, as fast as the machine allows, deterministic.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+from democollect.core.station import StationCore
+from democollect.link.endpoint import STATION_PORT
+from democollect.recipes import Recipe
+from democollect.session.manager import EpisodeManager, SessionConfig, SessionSummary
+from democollect.session.stations import open_sim_station, open_station, sim_headset_thread
+
+
+def _session(
+    recipe: Recipe,
+    config: SessionConfig,
+    host: str,
+    port: int,
+    on_event: Callable[[str], None] | None = None,
+    on_status: Callable[[dict], None] | None = None,
+    on_manager: Callable[[EpisodeManager], None] | None = None,
+    should_stop: Callable[[], bool] | None = None,
+    on_listening: Callable[[tuple[str, int]], None] | None = None,
+) -> tuple[SessionSummary, dict]:
+    """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures.
+
+    `on_listening` is called with the bound (host, port) once the station waits for a real headset.
+    """
+    sim_headset = config.headset == "sim"
+    if sim_headset:
+        host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
+    with open_station(recipe, seed=config.seed, host=host, port=port) as station:
+        if on_listening is not None and not sim_headset:
+            on_listening(station.transport.address)
+        manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
+        if on_manager is not None:
+            on_manager(manager)
+        if sim_headset:
+            with sim_headset_thread(recipe, station, config.operator, config.seed) as sim:
+                summary = manager.run()
+                headset_report = sim.report().to_dict()
+        else:
+            summary = manager.run()
+            headset_report = {}
+        loop = _loop_figures(station, headset_report)
+    return summary, loop
+
+
+def _loop_figures(station: StationCore, headset_report: dict) -> dict:
+    stats = station.stats
+    return {
+        "goals_received": stats.goals_received,
+        "goals_applied": stats.goals_applied,
+        "updates_sent": stats.updates_sent,
+        "wall_hits": stats.wall_hits,
+        "link": station.transport.stats.to_dict(),
+        "headset": headset_report,
+    }
+
+
+def run_record(
+    recipe: Recipe,
+    headset: str = "udp",
+    operator: str = "human",
+    seed: int = 0,
+    host: str = "0.0.0.0",
+    port: int = STATION_PORT,
+    episodes: int | None = None,
+    out_dir: Path = Path("recordings"),
+    time_limit_s: float | None = None,
+    reset_time_s: float | None = None,
+    on_event: Callable[[str], None] | None = None,
+    on_status: Callable[[dict], None] | None = None,
+    on_manager: Callable[[EpisodeManager], None] | None = None,
+    on_listening: Callable[[tuple[str, int]], None] | None = None,
+) -> SessionSummary:
+    """Record episodes to MCAP files in out_dir/<task>/."""
+    config = SessionConfig(
+        out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
+        auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True,
+    )
+    summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening)
+    return summary
+
+
+def run_teleop(
+    recipe: Recipe,
+    headset: str = "udp",
+    operator: str = "scripted",
+    seed: int = 0,
+    host: str = "0.0.0.0",
+    port: int = STATION_PORT,
+    duration_s: float | None = None,
+    episodes: int | None = None,
+    on_event: Callable[[str], None] | None = None,
+    on_listening: Callable[[tuple[str, int]], None] | None = None,
+) -> dict:
+    """Run the loop without recording; with a simulated headset, count episode successes."""
+    import time
+
+    end = None if duration_s is None else time.monotonic() + duration_s
+    config = SessionConfig(
+        out_dir=Path("."), episodes=episodes, operator=operator, seed=seed, headset=headset,
+        auto_start=headset == "sim", record=False,
+    )
+    should_stop = (lambda: time.monotonic() >= end) if end is not None else None
+    summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening)
+    kept = summary.kept
+    successes = sum(1 for e in kept if e.label == "success")
+    return {
+        "episodes": len(kept),
+        "successes": successes,
+        "success_rate": successes / len(kept) if kept else 0.0,
+        "results": [{"episode": e.index, "label": e.label, "duration_s": round(e.duration_s, 2), "reason": e.reason} for e in kept],
+        **{k: v for k, v in loop.items()},
+    }
+
+
+def run_sim(
+    recipe: Recipe,
+    operator: str = "scripted",
+    episodes: int = 20,
+    seed: int = 0,
+    rate_hz: float | None = None,
+    on_event: Callable[[str], None] | None = None,
+    out_dir: Path | None = None,
+    time_limit_s: float | None = None,
+) -> dict:
+    """Run `episodes` operator episodes (layouts seed, seed+1, ...) on the sim clock.
+
+    The same core, safety filter, link and episode manager as `record`, on an in-process
+    link: as fast as the machine allows, and deterministic. With `out_dir` each episode is
+    recorded to out_dir/<task>/ as `record` would (log times are sim time from a fixed
+    epoch; the recipe's cameras are rendered). Returns {"task", "operator", "rate_hz",
+    "episodes", "successes", "success_rate", "results": [per episode, with "path" when
+    recorded], "sim_s", "wall_s", ...}.
+    """
+    import time
+
+    if episodes < 1:
+        raise ValueError(f"episodes must be >= 1, got {episodes}")
+    rate = float(rate_hz if rate_hz is not None else recipe.rates.headset_hz)
+    if rate <= 0:
+        raise ValueError(f"rate_hz must be > 0, got {rate}")
+    record = out_dir is not None
+    config = SessionConfig(out_dir=Path(out_dir or "."), episodes=episodes, operator=operator, seed=seed, headset="sim",
+                           auto_start=True, reset_time_s=0.0, time_limit_s=time_limit_s, record=record)
+    started = time.perf_counter()
+    with open_sim_station(recipe, seed=seed, operator=operator, rate_hz=rate, cameras=record) as (station, headset):
+        manager = EpisodeManager(station, config, on_event=on_event)
+        summary = manager.run()
+        sim_s = station.clock.now()
+        loop = _loop_figures(station, headset.report().to_dict())
+    results = [
+        {
+            "episode": i,
+            "seed": seed + i,
+            "success": e.label == "success",
+            "operator_done": e.reason.startswith("stopped by the operator"),
+            "duration_s": round(e.duration_s, 3),
+            "conditions": e.success_details,
+            **({"path": str(e.path)} if e.path is not None else {}),
+        }
+        for i, e in enumerate(summary.kept)
+    ]
+    successes = sum(r["success"] for r in results)
+    return {
+        "task": recipe.name,
+        "operator": operator,
+        "rate_hz": rate,
+        "episodes": len(results),
+        "successes": successes,
+        "success_rate": successes / len(results) if results else 0.0,
+        "results": results,
+        "sim_s": round(sim_s, 3),
+        "wall_s": round(time.perf_counter() - started, 3),
+        **loop,
+    }
