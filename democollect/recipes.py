@@ -12,52 +12,39 @@ to a YAML file works from anywhere.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal, Union, get_args
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    Field,
+    SerializeAsAny,
+    TypeAdapter,
+    ValidationError,
+    WrapValidator,
+    field_validator,
+    model_validator,
+)
 
 from democollect.errors import DemocollectError
-from democollect.geometry import Pose
 from democollect.resources import recipes_dir
+from democollect.robots.registry import backend_names, backend_settings_models
+# PoseSpec and the number types are defined beside the robot settings (which may not
+# import this module) and re-exported here.
+from democollect.robots.settings import NonNegative, PoseSpec, Positive, Quat, RobotSettings, Vec3  # noqa: F401
+from democollect.robots.settings import StrictModel as _Strict
 
 RECIPES_DIR = recipes_dir()  # the recipes shipped with democollect
 RECIPES_ENV = "DEMOCOLLECT_RECIPES"
 
-Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
-Quat = Annotated[list[float], Field(min_length=4, max_length=4)]
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
-
 
 class RecipeError(DemocollectError, ValueError):
     """A recipe that cannot be used; the message names file, field and problem."""
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class PoseSpec(_Strict):
-    """A pose in the world frame; orientation as a quaternion (x, y, z, w)."""
-
-    position: Vec3
-    orientation: Quat = [0.0, 0.0, 0.0, 1.0]
-
-    @field_validator("orientation")
-    @classmethod
-    def _unit(cls, q: list[float]) -> list[float]:
-        if float(np.linalg.norm(q)) < 1e-9:
-            raise ValueError("orientation quaternion must not be zero")
-        return q
-
-    def to_pose(self) -> Pose:
-        """The geometry.Pose this spec describes."""
-        return Pose(self.position, self.orientation)
 
 
 class Randomization(_Strict):
@@ -210,27 +197,43 @@ class SafetySpec(_Strict):
     link_timeout: Positive = 0.25
 
 
-class RobotSpec(_Strict):
-    """Which backend drives the arm and gripper, and its settings."""
+# --- robot and cameras: one settings model per backend / camera kind, chosen by its tag ---
 
-    backend: Literal["sim_panda", "frankapy"]
-    robot_type: str = "panda"
-    base_pose: PoseSpec = PoseSpec(position=[0.0, 0.0, 0.0])
-    # Hand at (0.5, 0, 0.35) pointing down: inside the reference workspace box.
-    home_joints: Annotated[list[float], Field(min_length=7, max_length=7)] = [
-        0.0, -0.16, 0.0, -2.19, 0.0, 2.03, 0.785,
-    ]
-    max_joint_velocity: Positive = 2.0
-    gripper_max_width: Positive = 0.08
-    hand: Literal["parallel", "five_finger"] = "parallel"
-    settings: dict[str, float | int | str | bool] = {}
+
+@lru_cache(maxsize=None)
+def _tagged_union(models: tuple[type[BaseModel], ...], tag: str) -> TypeAdapter:
+    return TypeAdapter(Annotated[Union[models], Field(discriminator=tag)])
+
+
+def _by_tag(tag: str, models: Callable[[], tuple[type[BaseModel], ...]], default: str | None = None) -> WrapValidator:
+    """Validate with the registered model whose `tag` field matches; the registry is asked at each validation."""
+
+    def validate(value: Any, _handler: Any) -> Any:
+        known = models()
+        if type(value) in known:
+            return value
+        if isinstance(value, BaseModel):  # e.g. a plain CameraSpec: validated as its kind's model
+            value = value.model_dump()
+        if default is not None and isinstance(value, dict) and tag not in value:
+            value = {tag: default, **value}
+        return _tagged_union(known, tag).validate_python(value)
+
+    return WrapValidator(validate)
+
+
+RobotSpec = RobotSettings  # the type of Recipe.robot: the settings model of the backend it names
+_Robot = Annotated[SerializeAsAny[RobotSettings], _by_tag("backend", backend_settings_models)]
 
 
 class CameraSpec(_Strict):
-    """A camera: pinhole intrinsics from width, height and vertical field of view."""
+    """A camera: pinhole intrinsics from width, height and vertical field of view, and its pose.
+
+    `kind` says what provides its frames; a recipe's cameras are validated by the model
+    registered for their kind (`register_camera_kind`).
+    """
 
     name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_]+$")]
-    kind: Literal["sim", "opencv", "realsense"] = "sim"
+    kind: str = "sim"
     width: Annotated[int, Field(gt=0, le=4096)] = 320
     height: Annotated[int, Field(gt=0, le=4096)] = 240
     fov_deg: Annotated[float, Field(gt=1, lt=179)] = 60.0
@@ -238,7 +241,63 @@ class CameraSpec(_Strict):
     position: Vec3
     look_at: Vec3
     up: Vec3 = [0.0, 0.0, 1.0]
-    device: str | int | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_device(cls, data: Any) -> Any:
+        # Recipes stored in recordings before camera kinds were registered have `device: null`.
+        if isinstance(data, dict) and "device" in data and data["device"] is None:
+            data = {k: v for k, v in data.items() if k != "device"}
+        return data
+
+
+class SimCameraSpec(CameraSpec):
+    """A camera rendered by the sim (pybullet) from the scene, in its own process."""
+
+    kind: Literal["sim"] = "sim"
+
+
+@dataclass(frozen=True)
+class CameraKind:
+    """A registered camera kind: its settings model, and whether the sim renders it."""
+
+    kind: str
+    settings_model: type[CameraSpec]
+    simulated: bool = False
+
+
+_CAMERA_KINDS: dict[str, CameraKind] = {}
+
+
+def register_camera_kind(kind: str, settings_model: type[CameraSpec], *, simulated: bool = False) -> None:
+    """Make `kind` a camera kind recipes may name; its model's `kind` must be `Literal[kind]`.
+
+    Register a kind together with its implementation: a kind nothing can provide frames
+    for must fail at load, not be left out of the recording.
+    """
+    field = settings_model.model_fields.get("kind")
+    if not issubclass(settings_model, CameraSpec) or field is None or get_args(field.annotation) != (kind,):
+        raise ValueError(f"camera kind {kind!r}: the settings model must subclass CameraSpec with kind: Literal[{kind!r}]")
+    _CAMERA_KINDS[kind] = CameraKind(kind, settings_model, simulated)
+
+
+def camera_kind(kind: str) -> CameraKind:
+    """The registration of camera kind `kind` (KeyError if none)."""
+    return _CAMERA_KINDS[kind]
+
+
+def camera_kinds() -> list[str]:
+    """The camera kinds recipes may name, sorted."""
+    return sorted(_CAMERA_KINDS)
+
+
+def _camera_models() -> tuple[type[CameraSpec], ...]:
+    return tuple(_CAMERA_KINDS[k].settings_model for k in sorted(_CAMERA_KINDS))
+
+
+# OpenCV and RealSense cameras are not implemented yet: they register when they are.
+register_camera_kind("sim", SimCameraSpec, simulated=True)
+_Camera = Annotated[SerializeAsAny[CameraSpec], _by_tag("kind", _camera_models, default="sim")]
 
 
 class RatesSpec(_Strict):
@@ -263,14 +322,14 @@ class Recipe(_Strict):
 
     name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_]+$")]
     task: Annotated[str, Field(min_length=1, description="the task sentence used in datasets")]
-    robot: RobotSpec
+    robot: _Robot
     workspace: WorkspaceSpec
     safety: SafetySpec = SafetySpec()
     table_height: float = 0.0
     objects: list[ObjectSpec]
     targets: list[TargetSpec] = []
     success: list[SuccessCondition]
-    cameras: list[CameraSpec] = []
+    cameras: list[_Camera] = []
     rates: RatesSpec = RatesSpec()
     episode: EpisodeSpec = EpisodeSpec()
     source: str | None = Field(default=None, description="file the recipe was loaded from (filled in by load)")
@@ -326,15 +385,46 @@ class Recipe(_Strict):
         return yaml.safe_dump(self.model_dump(mode="json", exclude={"source"}), sort_keys=False)
 
 
+def _location(loc: tuple) -> list:
+    """The error's field path without the tag pydantic adds inside a tagged union (robot.sim_panda.x -> robot.x)."""
+    parts = list(loc)
+    if len(parts) >= 2 and parts[0] == "robot" and parts[1] in backend_names():
+        del parts[1]
+    elif len(parts) >= 3 and parts[0] == "cameras" and isinstance(parts[1], int) and parts[2] in _CAMERA_KINDS:
+        del parts[2]
+    return parts
+
+
+def _tag_message(parts: list, e: dict) -> tuple[list, str] | None:
+    """A clear message for a backend / camera kind that is missing or not registered."""
+    if e["type"] not in ("union_tag_invalid", "union_tag_not_found"):
+        return None
+    if parts == ["robot"]:
+        field, what, known = "backend", "robot backend", backend_names()
+    elif len(parts) == 2 and parts[0] == "cameras":
+        field, what, known = "kind", "camera kind", camera_kinds()
+    else:
+        return None
+    listed = ", ".join(known)
+    if e["type"] == "union_tag_not_found":
+        return parts + [field], f"field required (missing); one of: {listed}"
+    tag = (e.get("ctx") or {}).get("tag")
+    return parts + [field], f"no {what} {tag!r} is implemented (registered: {listed})"
+
+
 def _format_errors(source: str, err: ValidationError) -> str:
     lines = [f"{source}: invalid recipe"]
     for e in err.errors():
-        loc = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        parts = _location(e["loc"])
         msg = e["msg"]
-        if e["type"] == "missing":
+        tagged = _tag_message(parts, e)
+        if tagged is not None:
+            parts, msg = tagged
+        elif e["type"] == "missing":
             msg = "field required (missing)"
         elif e["type"] == "extra_forbidden":
             msg = "unknown field"
+        loc = ".".join(str(p) for p in parts) or "(top level)"
         lines.append(f"  {loc}: {msg}")
     return "\n".join(lines)
 

@@ -1,9 +1,9 @@
 """The station's hardware (or its simulation) for one recipe: robot, tracker, cameras.
 
-A `Rig` is what the teleop loop drives. For `sim_panda` it wraps the pybullet workcell
-(robot backend, ground-truth tracker, rendered cameras, recipe success); for a real robot
-it holds the hardware backend, the AprilTag tracker and real cameras, and knows no success
-(the operator labels the episode).
+A `Rig` is what the teleop loop drives. For a simulated backend (`sim_panda`) it wraps the
+pybullet workcell (robot backend, ground-truth tracker, rendered cameras, recipe success);
+for a real robot it holds the backend its registered factory builds (robots/registry.py)
+and knows no success (the operator labels the episode).
 """
 
 from __future__ import annotations
@@ -11,8 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable
 
-from democollect.recipes import Recipe
+from democollect.recipes import Recipe, RecipeError, camera_kind
 from democollect.robots.base import RobotBackend
+from democollect.robots.registry import backend_entry, make_backend
 from democollect.vision.base import CameraSource, ObjectTracker
 
 
@@ -41,20 +42,30 @@ class Rig:
 
 
 def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False) -> Rig:
-    """Build the rig the recipe's backend asks for.
+    """Build the rig the recipe's backend asks for (robots/registry.py knows the backends).
 
     `cameras=False`: none (nothing is recorded). `lockstep_cameras`: sim cameras render
     every frame due, the loop waiting for them (for runs on a sim clock).
     """
-    if recipe.robot.backend == "sim_panda":
+    entry = backend_entry(recipe.robot.backend)
+    if cameras:
+        _check_cameras(recipe, entry.simulated)
+    if entry.simulated:
         return _make_sim_rig(recipe, seed, cameras, lockstep_cameras)
-    if recipe.robot.backend == "frankapy":
-        from democollect.robots.frankapy_backend import FrankaPyBackend  # lazy: needs frankapy
+    backend = make_backend(recipe)
+    # No camera tracker is built for hardware yet: the scene shows the hand only.
+    return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
 
-        backend = FrankaPyBackend(recipe)
-        # No camera tracker is built for hardware yet: the scene shows the hand only.
-        return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
-    raise ValueError(f"unknown robot backend {recipe.robot.backend!r}")
+
+def _check_cameras(recipe: Recipe, simulated: bool) -> None:
+    """Every camera must have frames to record here: sim kinds in the sim, the others on hardware."""
+    for cam in recipe.cameras:
+        if camera_kind(cam.kind).simulated != simulated:
+            where = "the simulation" if simulated else f"the {recipe.robot.backend} backend (hardware)"
+            raise RecipeError(
+                f"{recipe.source or recipe.name}: camera {cam.name!r} is of kind {cam.kind!r}, which {where} "
+                f"cannot provide frames; remove it or run with cameras off"
+            )
 
 
 class _NoObjects:

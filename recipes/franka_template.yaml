@@ -1,5 +1,5 @@
 # Hardware template: a real Franka Panda driven through FrankaPy. Copy it, then set the
-# objects, targets and cameras of your task. Set-up and every key: docs/hardware.md;
+# objects and targets of your task (cameras: see below). Set-up and every key: docs/hardware.md;
 # the other fields are those of any recipe (docs/recipes.md).
 name: franka_template
 task: "Hardware template task: pick up the block and place it on the target square."
@@ -52,16 +52,10 @@ targets:
     pose: {position: [0.55, -0.15, 0.001]}
 success:
   - {type: near, object: block, target: target, tolerance: 0.04}
-cameras:
-  - name: front
-    kind: realsense
-    device: "000000000000"    # the camera's serial number (rs-enumerate-devices)
-    width: 640
-    height: 480
-    fov_deg: 42
-    fps: 30
-    position: [1.20, 0.0, 0.50]
-    look_at: [0.55, 0.0, 0.05]
+# No cameras yet: RealSense and OpenCV cameras come with the vision issue. Until then a
+# camera kind other than `sim` fails to load (a camera must not silently go unrecorded),
+# and a `sim` camera renders the simulation only, so a hardware station cannot record it.
+cameras: []
 rates:
   headset_hz: 90
   control_hz: 60

@@ -339,6 +339,13 @@ def test_made_from_recipe_settings(port: FakeRH56Port) -> None:
         make_five_finger_hand({"hand_speed": 5000}, port=FakeRH56Port())
 
 
+def test_made_from_typed_recipe_settings(port: FakeRH56Port) -> None:
+    from democollect.robots.settings_frankapy import FrankaPyOptions
+
+    hand = make_five_finger_hand(FrankaPyOptions(hand_speed=800, hand_thumb_rotation=0.0), port=port)
+    assert port.block("SPEED_SET") == [800] * 6 and hand.thumb_rotation == 0.0
+
+
 def test_missing_pyserial_gives_clear_error(monkeypatch) -> None:
     monkeypatch.setitem(sys.modules, "serial", None)
     with pytest.raises(BackendUnavailable, match="pyserial.*docs/hardware.md"):

@@ -21,7 +21,7 @@ import pytest
 import yaml
 
 from democollect.geometry import Pose, quat_angle, quat_from_axis_angle, quat_multiply
-from democollect.recipes import RECIPES_DIR, load_recipe, parse_recipe
+from democollect.recipes import RECIPES_DIR, RecipeError, load_recipe, parse_recipe
 from democollect.robots.base import Arm, Gripper, RobotBackend
 from democollect.robots.errors import BackendUnavailable
 
@@ -703,12 +703,34 @@ def test_impedances_passed_when_set(franka: FakeFranka) -> None:
 
 @pytest.mark.parametrize(
     "settings, match",
-    [({"pose_duraton_s": 3.0}, "pose_duraton_s: unknown setting"), ({"robot_num": "one"}, "robot_num must be of type int"),
-     ({"pose_duration_s": 0.0}, "pose_duration_s must be > 0"), ({"gripper_grasp": 1}, "gripper_grasp must be of type bool")],
+    [({"pose_duraton_s": 3.0}, "robot.settings.pose_duraton_s: unknown field"),
+     ({"robot_num": "one"}, "robot.settings.robot_num: Input should be a valid integer"),
+     ({"pose_duration_s": 0.0}, "robot.settings.pose_duration_s: Input should be greater than 0"),
+     ({"gripper_grasp": 1}, "robot.settings.gripper_grasp: Input should be a valid boolean"),
+     ({"gripper_force": float("inf")}, "robot.settings.gripper_force: Input should be a finite number"),
+     ({"hand_speed": 5000}, "robot.settings.hand_speed: Input should be less than or equal to 1000"),
+     ({"finger_force": 10.0}, "robot.settings.finger_force: unknown field")],  # a sim_panda key
 )
-def test_bad_settings_named(franka: FakeFranka, settings: dict, match: str) -> None:
-    with pytest.raises(ValueError, match=match):
-        backend(make_recipe(settings=settings))
+def test_bad_settings_named_at_load(franka: FakeFranka, settings: dict, match: str) -> None:
+    with pytest.raises(RecipeError, match=match):
+        make_recipe(settings=settings)
+    assert franka.skills == []  # nothing was built
+
+
+def test_hand_and_joints_checked_at_load() -> None:
+    with pytest.raises(RecipeError, match="robot.hand: Input should be 'parallel' or 'five_finger'"):
+        make_recipe(hand="three_finger")
+    with pytest.raises(RecipeError, match="robot.home_joints: .*6 values; this backend's arm has 7 joints"):
+        make_recipe(home_joints=[0.0] * 6)
+    with pytest.raises(RecipeError, match="panda_joint4 at 0.5 is outside its limits"):
+        make_recipe(home_joints=[0.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.0])
+
+
+def test_joint_names_from_the_settings(franka: FakeFranka) -> None:
+    b = backend()
+    assert b.arm.joint_names == tuple(f"panda_joint{i}" for i in range(1, 8))
+    assert b.arm.joint_limits.shape == (7, 2) and b.arm.joint_limits[3, 1] == pytest.approx(-0.0698)
+    assert b.arm.get_joint_positions().shape == (len(b.arm.joint_names),)
 
 
 def test_five_finger_hand_in_place_of_the_gripper(franka: FakeFranka) -> None:

@@ -67,7 +67,7 @@ def test_object_outside_walls_named(tmp_path: Path) -> None:
 def test_unknown_backend_named(tmp_path: Path) -> None:
     path = _broken(tmp_path, lambda d: d["robot"].__setitem__("backend", "ur5_magic"))
     msg = _load_error(path)
-    assert "robot.backend" in msg and "sim_panda" in msg
+    assert "robot.backend" in msg and "ur5_magic" in msg and "sim_panda" in msg and "frankapy" in msg
 
 
 def test_unknown_field_named(tmp_path: Path) -> None:

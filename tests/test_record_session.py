@@ -46,8 +46,7 @@ def test_unattended_episodes_hold_every_stream_and_every_goal_once(tmp_path: Pat
         assert info["label"] in ("success", "failure")
         for topic in ALWAYS:
             assert info["channels"].get(topic, {}).get("count", 0) > 0, topic
-        goal_rate = info["channels"][ch.HEADSET_GOAL]["rate_hz"]
-        assert abs(goal_rate - recipe.rates.headset_hz) <= 0.02 * recipe.rates.headset_hz
+        # (that every goal sent is recorded once is checked below, by sequence number, not by rate)
         # sampled on the control tick (a shared machine's stalls skip a few ticks, never many)
         assert info["channels"][ch.ROBOT_STATE]["rate_hz"] >= 0.75 * recipe.rates.control_hz
         ep = read_episode(f)

@@ -9,7 +9,6 @@ import pytest
 from democollect.geometry import Pose
 from democollect.operators import OperatorObservation, ScriptedOperator, make_operator
 from democollect.operators.motion import min_jerk, wrap_quarter, yaw_of
-from democollect.operators.scripted import plan_tasks
 from democollect.recipes import load_recipe
 from democollect.safety import EEPolytope, SafetyFilter
 from democollect.session import run_sim
@@ -78,11 +77,12 @@ def drive(cell, seed, see=None, command=None, on_tick=None):
 
 
 def test_plan_follows_the_success_conditions(stack, pick):
-    assert [(t.obj, t.onto, t.target) for t in plan_tasks(stack)] == [
-        ("block_1", None, "target_1"),
-        ("block_2", "block_1", "target_2"),
+    plan = ScriptedOperator(stack, 0).tasks
+    assert [(t.obj, t.hint.type, t.hint.reference) for t in plan] == [
+        ("block_1", "near", "target_1"),
+        ("block_2", "on_top", "block_1"),
     ]
-    assert [(t.obj, t.onto, t.target) for t in plan_tasks(pick)] == [("block", None, "target")]
+    assert [(t.obj, t.hint.reference) for t in ScriptedOperator(pick, 0).tasks] == [("block", "target")]
 
 
 def test_make_operator_by_name(stack):

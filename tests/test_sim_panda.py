@@ -41,6 +41,12 @@ def test_backend_implements_the_protocols(cell):
     np.testing.assert_allclose(robot.arm.get_joint_positions(), cell.recipe.robot.home_joints, atol=1e-3)
 
 
+def test_joints_come_from_the_backend(cell):
+    arm = cell.robot.arm
+    assert arm.joint_names == cell.recipe.robot.joint_names == tuple(f"panda_joint{i}" for i in range(1, 8))
+    np.testing.assert_allclose(arm.joint_limits, cell.recipe.robot.joint_limits, atol=1e-6)  # the URDF's
+
+
 def test_home_pose_points_the_hand_down(cell):
     pose = cell.robot.arm.get_pose()
     z_axis = pose.transform_points(np.array([[0.0, 0.0, 1.0]]))[0] - pose.position

@@ -8,9 +8,9 @@ import pytest
 from democollect.geometry import Pose
 from democollect.recipes import CameraSpec, load_recipe
 from democollect.sim.camera import camera_pose, intrinsics
-from democollect.sim.layout import sample_objects, sample_targets
 from democollect.sim.workcell import Workcell
 from democollect.sim.tracker import SimObjectTracker
+from democollect.tasks import Task
 
 
 @pytest.fixture(scope="module")
@@ -65,13 +65,21 @@ def test_same_seed_same_layout_other_seed_other_layout(workcell):
 
 
 def test_layouts_never_overlap(recipe):
+    task = Task(recipe)
     for seed in range(200):
-        rng = np.random.default_rng(seed)
-        objects = sample_objects(recipe, rng)
+        layout = task.layout(seed)
+        objects, targets = layout.objects, layout.targets
         d = np.linalg.norm(objects["block_1"].position[:2] - objects["block_2"].position[:2])
         assert d >= 0.04 * math.sqrt(2)
-        targets = sample_targets(recipe, rng)
         assert recipe.workspace.contains(targets["target_1"].position)
+
+
+def test_reset_places_the_tasks_layout_of_the_seed(workcell):
+    workcell.reset(6)
+    layout = workcell.task.layout(6)
+    assert {k: p.to_list() for k, p in workcell.target_poses().items()} == {k: p.to_list() for k, p in layout.targets.items()}
+    for key, pose in workcell.object_poses().items():  # after settling: on the table where they were put
+        assert np.linalg.norm(pose.position[:2] - layout.objects[key].position[:2]) < 1e-3
 
 
 def test_a_cycle_of_relative_targets_is_a_clear_error(recipe):
@@ -81,7 +89,7 @@ def test_a_cycle_of_relative_targets_is_a_clear_error(recipe):
 
     looped = parse_recipe(data)
     with pytest.raises(ValueError, match="cycle"):
-        sample_targets(looped, np.random.default_rng(0))
+        Task(looped).layout(0)
 
 
 def test_blocks_on_their_targets_is_success_and_stays_so(workcell):

@@ -1,4 +1,4 @@
-"""The recipe's success conditions on plain poses (no simulator)."""
+"""The recipe's success conditions on plain poses (no simulator), judged by its Task."""
 
 import math
 
@@ -6,7 +6,15 @@ import pytest
 
 from democollect.geometry import Pose, quat_from_euler
 from democollect.recipes import load_recipe
-from democollect.success import evaluate_conditions, half_height, is_success
+from democollect.tasks import Task, half_height
+
+
+def evaluate_conditions(recipe, poses):
+    return Task(recipe).evaluate(poses)
+
+
+def is_success(recipe, poses):
+    return Task(recipe).is_success(poses)
 
 
 @pytest.fixture(scope="module")

@@ -21,7 +21,7 @@ import numpy as np
 from democollect.episodes.channels import EPISODE_EVENT, OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, camera_image_topic
 from democollect.episodes.foxglove import image_data
 from democollect.episodes.reader import Episode
-from democollect.export.features import ACTION_NAMES, N_JOINTS, PER_OBJECT, STATE_NAMES, CameraShape, ExportLayout
+from democollect.export.features import ACTION_NAMES, PER_OBJECT, CameraShape, ExportLayout
 from democollect.export.resample import (
     brackets,
     continuous_quats,
@@ -61,7 +61,7 @@ class EpisodeFrames:
     """An episode on the frame grid. Row k of every array is frame k, at times_ns[k]."""
 
     times_ns: np.ndarray
-    state: np.ndarray  # (n, 15) float32
+    state: np.ndarray  # (n, 8 + joints) float32
     action: np.ndarray  # (n, 8) float32
     environment: np.ndarray  # (n, 8 * objects) float32
     image_index: dict[str, np.ndarray]  # camera -> (n,) index into that camera's messages
@@ -161,12 +161,26 @@ def _numbers(value: Any, n: int) -> list[Any]:
     return value
 
 
-def _state_row(m: Any) -> list[Any]:
-    p = m["ee_pose"]
-    return [
-        *_numbers(p["position"], 3), *_numbers(p["orientation"], 4), m["gripper_width"],
-        *_numbers(m["joint_positions"], N_JOINTS),
-    ]
+def _state_row(n_joints: int) -> Callable[[Any], list[Any]]:
+    def row(m: Any) -> list[Any]:
+        p = m["ee_pose"]
+        return [
+            *_numbers(p["position"], 3), *_numbers(p["orientation"], 4), m["gripper_width"],
+            *_numbers(m["joint_positions"], n_joints),
+        ]
+
+    return row
+
+
+def _joint_mismatch(records: list[tuple[int, Any]], n_joints: int, backend: str) -> str | None:
+    """Why no state fits when the recording's joint vectors are of another length than the backend's; else None."""
+    lengths = Counter(
+        len(m["joint_positions"]) for _t, m in records if isinstance(m, dict) and isinstance(m.get("joint_positions"), list)
+    )
+    if not lengths or n_joints in lengths:
+        return None
+    seen = ", ".join(str(n) for n, _ in lengths.most_common())
+    return f"its {ROBOT_STATE} joint_positions have {seen} values; the recipe's {backend} backend has {n_joints} joints"
 
 
 def _command_row(m: Any) -> list[Any]:
@@ -275,10 +289,13 @@ def episode_frames(
     robot state. Raises EpisodeSkip if a stream the layout needs is missing.
     """
     dropped: Counter[str] = Counter()
-    st_t, st = _vector_rows(episode.topic(ROBOT_STATE), _state_row, len(STATE_NAMES), dropped, ROBOT_STATE)
+    states = episode.topic(ROBOT_STATE)
+    # A state whose joint vector is not of the layout's length (the backend's joints) is malformed.
+    n_joints = layout.n_joints
+    st_t, st = _vector_rows(states, _state_row(n_joints), len(layout.state_names), dropped, ROBOT_STATE)
     cmd_t, cmd = _vector_rows(episode.topic(ROBOT_COMMAND), _command_row, len(ACTION_NAMES), dropped, ROBOT_COMMAND)
     if st_t.size == 0:
-        raise EpisodeSkip(_missing(ROBOT_STATE, episode, dropped))
+        raise EpisodeSkip(_joint_mismatch(states, n_joints, recipe.robot.backend) or _missing(ROBOT_STATE, episode, dropped))
     if cmd_t.size == 0:
         raise EpisodeSkip(_missing(ROBOT_COMMAND, episode, dropped))
     obj_t, obj_rows = _parse(episode.topic(OBJECT_STATES), _objects_row, dropped, OBJECT_STATES)

@@ -2,8 +2,9 @@
 
 The layout (docs/export.md has the table):
 
-- `observation.state` (15): end-effector position x, y, z, orientation qx, qy, qz, qw,
-  gripper width, joint positions 1..7 — all measured (`/robot/state`);
+- `observation.state` (8 + joints): end-effector position x, y, z, orientation qx, qy,
+  qz, qw, gripper width, joint positions 1..n — all measured (`/robot/state`); n is the
+  joint count of the recipe's backend (its registered settings), 7 for the Panda (15 values);
 - `action` (8): goal end-effector position, orientation, goal gripper width — the
   command in force (`/robot/command`, after safety);
 - `observation.environment_state` (8 per object): for each of the recipe's objects, in
@@ -23,12 +24,14 @@ ENVIRONMENT = "observation.environment_state"
 IMAGE_PREFIX = "observation.images."
 
 POSE_NAMES = ("x", "y", "z", "qx", "qy", "qz", "qw")
-N_JOINTS = 7
-STATE_NAMES: tuple[str, ...] = (
-    *(f"ee.{n}" for n in POSE_NAMES),
-    "gripper.width",
-    *(f"joint_{i}.pos" for i in range(1, N_JOINTS + 1)),
-)
+
+
+def state_names(n_joints: int) -> tuple[str, ...]:
+    """The names of observation.state for an arm of `n_joints` joints."""
+    return (*(f"ee.{n}" for n in POSE_NAMES), "gripper.width", *(f"joint_{i}.pos" for i in range(1, n_joints + 1)))
+
+
+STATE_NAMES: tuple[str, ...] = state_names(7)  # a 7-joint arm's (the Panda backends')
 ACTION_NAMES: tuple[str, ...] = (*(f"ee.{n}" for n in POSE_NAMES), "gripper.width")
 PER_OBJECT = len(POSE_NAMES) + 1  # pose + visible flag
 
@@ -59,11 +62,17 @@ class ExportLayout:
     object_keys: tuple[str, ...]
     cameras: tuple[CameraShape, ...]
     robot_type: str
+    n_joints: int  # joint positions in observation.state
 
     @classmethod
     def from_recipe(cls, recipe: Recipe, cameras: list[CameraShape] | tuple[CameraShape, ...] = ()) -> "ExportLayout":
-        """The layout of a recipe's episodes, with the cameras found in the recordings."""
-        return cls(tuple(recipe.object_keys), tuple(cameras), recipe.robot.robot_type)
+        """The layout of a recipe's episodes, with the cameras found in the recordings; joints from its backend."""
+        return cls(tuple(recipe.object_keys), tuple(cameras), recipe.robot.robot_type, recipe.robot.n_joints)
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """Names of observation.state."""
+        return state_names(self.n_joints)
 
     @property
     def environment_names(self) -> list[str]:
@@ -73,7 +82,7 @@ class ExportLayout:
     def features(self) -> dict[str, dict]:
         """The `features` dict for LeRobotDataset.create."""
         out: dict[str, dict] = {
-            STATE: {"dtype": "float32", "shape": (len(STATE_NAMES),), "names": list(STATE_NAMES)},
+            STATE: {"dtype": "float32", "shape": (len(self.state_names),), "names": list(self.state_names)},
             ACTION: {"dtype": "float32", "shape": (len(ACTION_NAMES),), "names": list(ACTION_NAMES)},
         }
         if self.object_keys:
@@ -90,4 +99,4 @@ class ExportLayout:
     def describe(self) -> str:
         """Short text for error messages: objects and cameras."""
         cams = ", ".join(f"{c.name} {c.width}x{c.height}" for c in self.cameras) or "none"
-        return f"robot {self.robot_type}, objects [{', '.join(self.object_keys)}], cameras [{cams}]"
+        return f"robot {self.robot_type} ({self.n_joints} joints), objects [{', '.join(self.object_keys)}], cameras [{cams}]"

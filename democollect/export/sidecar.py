@@ -9,11 +9,11 @@ Layout (docs/export.md has the table):
          "recipe": <the recipe YAML of the recording's metadata>,
          "targets": {<target key>: [x, y, z, qx, qy, qz, qw]},   # first recorded pose of each
          "objects": {<object key>: [x, y, z, qx, qy, qz, qw]},   # first visible recorded pose of each
-         "joints": [q1 .. q7] | null, "joints_time_ns": <int | null>,  # first recorded joint positions
+         "joints": [q1 .. qn] | null, "joints_time_ns": <int | null>,  # first recorded joint positions
          "frame_0_time_ns": <int>}}}                             # log time of the episode's frame 0
 
-Poses are as recorded (world frame, metres, quaternion x, y, z, w); times are MCAP log
-times (int64 ns, the station's clock). `validate_sidecar` is the one check, used by the
+Poses are as recorded (world frame, metres, quaternion x, y, z, w); `joints` has one value
+per joint of the recipe's backend (7 for the Panda); times are MCAP log times (int64 ns, the station's clock). `validate_sidecar` is the one check, used by the
 writer before it writes and by the reader after it reads; readers accept keys they do
 not know, so later versions can add some.
 """
@@ -34,7 +34,6 @@ from democollect.recipes import Recipe
 
 FORMAT = "democollect.dataset/1"
 SIDECAR_PATH = "meta/democollect.json"
-N_JOINTS = 7
 
 
 class SidecarError(DemocollectError, ValueError):
@@ -103,10 +102,10 @@ def first_poses(episode: Episode, recipe: Recipe) -> tuple[dict[str, list[float]
     return targets, objects
 
 
-def first_joints(episode: Episode) -> tuple[list[float] | None, int | None]:
-    """The first /robot/state (log-time order) with 7 finite joint positions, and its log time."""
+def first_joints(episode: Episode, n_joints: int) -> tuple[list[float] | None, int | None]:
+    """The first /robot/state (log-time order) with `n_joints` finite joint positions, and its log time."""
     for t, msg in sorted(episode.topic(ROBOT_STATE), key=lambda r: r[0]):
-        q = _finite(msg.get("joint_positions") if isinstance(msg, dict) else None, N_JOINTS)
+        q = _finite(msg.get("joint_positions") if isinstance(msg, dict) else None, n_joints)
         if q is not None:
             return q, int(t)
     return None, None
@@ -117,7 +116,7 @@ def episode_record(
 ) -> EpisodeRecord:
     """The sidecar entry of one recording exported as a dataset episode whose frame 0 is at `frame_0_time_ns`."""
     targets, objects = first_poses(episode, recipe)
-    joints, joints_t = first_joints(episode)
+    joints, joints_t = first_joints(episode, recipe.robot.n_joints)
     return EpisodeRecord(
         source=str(Path(path).resolve()),
         label=label,
@@ -199,8 +198,8 @@ def _check_episode(e: Any, where: str) -> None:
     _check_poses(e["targets"], f"{where}.targets")
     _check_poses(e["objects"], f"{where}.objects")
     joints = e.get("joints")
-    ok = joints is None or _finite(joints, N_JOINTS) is not None
-    _check(ok, f"{where}.joints", "must be 7 finite numbers or null")
+    ok = joints is None or (isinstance(joints, list) and len(joints) > 0 and _finite(joints, len(joints)) is not None)
+    _check(ok, f"{where}.joints", "must be a list of finite numbers (one per joint) or null")
     t = e.get("joints_time_ns")
     _check(t is None or _is_int(t), f"{where}.joints_time_ns", "must be an integer (ns) or null")
     _check((joints is None) == (t is None), f"{where}.joints_time_ns", "is set exactly when joints is")

@@ -58,7 +58,7 @@ class SyntheticSpec:
     pause: tuple[float, float] | None = None  # no commands, pause/resume events
     hidden: tuple[str, float, float] | None = ("block_2", 1.0, 1.6)  # (key, from, to): visible False
     absent: tuple[str, float, float] | None = None  # (key, from, to): left out of /objects/state
-    bad_state_every: int = 0  # every n-th /robot/state message is malformed (6 joints): not in the truth
+    bad_state_every: int = 0  # every n-th /robot/state message is malformed (a joint short): not in the truth
     targets: bool = True  # the recipe's targets in every /objects/state update (at target_poses)
 
 
@@ -71,7 +71,7 @@ class SyntheticTruth:
     start_ns: int
     stop_ns: int
     state_t: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
-    state: np.ndarray = field(default_factory=lambda: np.zeros((0, 15)))  # ee pos, quat, width, joints
+    state: np.ndarray = field(default_factory=lambda: np.zeros((0, 15)))  # ee pos, quat, width, joints (the recipe's)
     command_t: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     command: np.ndarray = field(default_factory=lambda: np.zeros((0, 8)))  # pos, quat, width
     objects_t: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
@@ -98,10 +98,13 @@ def gripper_width(t: float, duration: float) -> float:
     return float(np.clip(0.08 - 0.06 * (t - duration / 2) / 0.3, 0.02, 0.08))
 
 
-def joints(t: float) -> np.ndarray:
-    """Seven joint angles (rad)."""
-    home = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
-    return home + 0.2 * np.sin(t * (0.5 + 0.1 * np.arange(7)))
+PANDA_HOME = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+
+
+def joints(t: float, n: int = 7) -> np.ndarray:
+    """n joint angles (rad): about the Panda's home for its 7 joints, about 0 for another arm."""
+    home = PANDA_HOME if n == 7 else np.zeros(n)
+    return home + 0.2 * np.sin(t * (0.5 + 0.1 * np.arange(n)))
 
 
 def object_pose(key: str, t: float, duration: float) -> np.ndarray:
@@ -196,16 +199,17 @@ def write_synthetic_episode(
     truth = SyntheticTruth(Path(path), recipe, start_ns, stop_ns)
 
     st_t, st_v = [], []
+    n = recipe.robot.n_joints  # the joints of the recipe's backend
     for i, t in enumerate(_times(spec.state_hz, d, spec.jitter_s, rng)):
         if not kept(ROBOT_STATE, t):
             continue
-        v = np.concatenate([ee_position(t), ee_orientation(t), [gripper_width(t, d)], joints(t)])
+        v = np.concatenate([ee_position(t), ee_orientation(t), [gripper_width(t, d)], joints(t, n)])
         bad = spec.bad_state_every > 0 and i % spec.bad_state_every == spec.bad_state_every - 1
         msg = {
             "ee_pose": _pose_dict(v),
             "gripper_width": float(v[7]),
-            "joint_positions": [float(x) for x in v[8 : 14 if bad else 15]],
-            "joint_velocities": [0.0] * 7,
+            "joint_positions": [float(x) for x in v[8 : 8 + n - 1 if bad else 8 + n]],
+            "joint_velocities": [0.0] * n,
         }
         events.append((ns(t), 2, ROBOT_STATE, msg))
         if not bad:
@@ -306,7 +310,7 @@ def write_synthetic_episode(
         raise RuntimeError(f"synthetic recording {path} failed: {summary.error or summary.first_invalid}")
 
     truth.state_t = np.asarray(st_t, dtype=np.int64)
-    truth.state = np.asarray(st_v, dtype=float).reshape(-1, 15)
+    truth.state = np.asarray(st_v, dtype=float).reshape(-1, 8 + n)
     truth.command_t = np.asarray(cmd_t, dtype=np.int64)
     truth.command = np.asarray(cmd_v, dtype=float).reshape(-1, 8)
     truth.objects_t = np.asarray(obj_t, dtype=np.int64)

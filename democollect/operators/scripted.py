@@ -3,10 +3,11 @@
 It works only from what a person at the headset sees (its hand pose, the gripper width
 and the object/target poses it is shown), never from simulator state, so the same
 script can later drive the rig through the headset link. What it does follows from the
-recipe's success conditions: each object that must end `on_top` of something or `near`
-a target is picked (approach, descend, close, lift, check), carried, lowered, released,
-and the hand retreats. Each seed is a different person-day: peak speed, tremor and
-reaction time vary; the tremor is smooth and calmer when the hand is near an object.
+recipe's task (democollect/tasks, `Task.plan`): each object a success condition names is
+picked (approach, descend, close, lift, check), carried to where its condition's plan
+hint puts it, lowered, released, and the hand retreats; bases go before what goes on
+them. Each seed is a different person-day: peak speed, tremor and reaction time vary;
+the tremor is smooth and calmer when the hand is near an object.
 
 It tolerates a safety layer that refuses or limits goals (moves restart from where the
 hand really is), objects that vanish for a moment (the last seen pose is used, and a held
@@ -24,9 +25,9 @@ import numpy as np
 from democollect.geometry import Pose
 from democollect.operators.base import OperatorAction, OperatorObservation
 from democollect.operators.motion import Segment, SmoothNoise, grasp_yaw, move_duration, top_down, wrap_quarter, yaw_of
-from democollect.recipes import NearCondition, OnTopCondition, Recipe
+from democollect.recipes import Recipe
 from democollect.safety.ee_polytope import EEPolytope
-from democollect.success import half_height
+from democollect.tasks import PlaceStep, Task, half_height
 
 WALL_MARGIN = 0.01  # m kept inside every workspace wall
 HOVER = 0.06  # m between a block's top and the EE before descending
@@ -40,44 +41,6 @@ SETTLE_TIMEOUT = 2.0  # s waited after a move for the hand to arrive before goin
 MAX_RETRIES = 3  # grasp attempts per object before giving up on it
 CAREFUL_NOISE = 0.35  # tremor scale when the hand is near an object
 NOISE_TAU = 0.3  # s, how fast the tremor scale follows the phase
-
-
-@dataclass(frozen=True)
-class PlaceTask:
-    """Put `obj` on top of `onto` (an object) or at `target` (a target or object)."""
-
-    obj: str
-    onto: str | None = None
-    target: str | None = None
-
-
-def plan_tasks(recipe: Recipe) -> list[PlaceTask]:
-    """One task per object named by a success condition, bases before what goes on them."""
-    onto: dict[str, str] = {}
-    near: dict[str, str] = {}
-    order: list[str] = []
-    for c in recipe.success:
-        if c.object not in order:
-            order.append(c.object)
-        if isinstance(c, OnTopCondition):
-            onto.setdefault(c.object, c.base)
-        elif isinstance(c, NearCondition):
-            near.setdefault(c.object, c.target)
-    tasks: list[PlaceTask] = []
-    done: set[str] = set()
-
-    def add(key: str, chain: tuple[str, ...]) -> None:
-        if key in done or key in chain:
-            return  # a cycle of on_top conditions cannot be planned; do each object once
-        base = onto.get(key)
-        if base is not None and base in order:
-            add(base, chain + (key,))
-        tasks.append(PlaceTask(key, base, near.get(key)))
-        done.add(key)
-
-    for key in order:
-        add(key, ())
-    return tasks
 
 
 @dataclass(frozen=True)
@@ -109,7 +72,7 @@ class ScriptedOperator:
 
     def __init__(self, recipe: Recipe, seed: int) -> None:
         self.recipe = recipe
-        self.tasks = plan_tasks(recipe)
+        self.tasks: list[PlaceStep] = Task(recipe).plan()  # one step per object, bases first
         # the hand as the safety layer sees it (the recipe's polytope, or the Panda's)
         self.polytope = EEPolytope.from_spec(recipe.workspace)
         fingers = self.polytope.fingers if len(self.polytope.fingers) else self.polytope.hand
@@ -185,7 +148,7 @@ class ScriptedOperator:
         self._enter("approach", t)
 
     @property
-    def task(self) -> PlaceTask:
+    def task(self) -> PlaceStep:
         """The task being worked on."""
         return self.tasks[min(self.task_index, len(self.tasks) - 1)]
 
@@ -443,27 +406,8 @@ class ScriptedOperator:
 
     def _place_spot(self) -> tuple[np.ndarray, float] | None:
         """Where the block's centre should end up, and the yaw its faces should line up with."""
-        task = self.task
-        h = half_height(self._size(task.obj), Pose())
-        if task.onto is not None:
-            base = self._seen.get(task.onto)
-            if base is None:
-                return None
-            base_h = half_height(self._base_size(task.onto), base)
-            return np.array([base.position[0], base.position[1], base.position[2] + base_h + h]), yaw_of(base.orientation)
-        if task.target is not None:
-            target = self._seen.get(task.target)
-            if target is None:
-                return None
-            z = max(float(target.position[2]), self.recipe.table_height + h)
-            return np.array([target.position[0], target.position[1], z]), yaw_of(target.orientation)
-        return None
-
-    def _base_size(self, key: str) -> np.ndarray:
-        for spec in (*self.recipe.objects, *self.recipe.targets):
-            if spec.key == key:
-                return np.asarray(spec.size, dtype=float)
-        raise KeyError(key)
+        spot = self.task.spot(self._seen)
+        return None if spot is None else (spot.position, yaw_of(spot.orientation))
 
     def _place_ee_pose(self, obs: OperatorObservation, release: bool) -> Pose | None:
         """EE pose that puts the held block at the place spot (over it at carry height, or at release)."""

@@ -33,7 +33,8 @@ import numpy as np
 from democollect.export.sidecar import SIDECAR_PATH, SidecarError, read_sidecar
 from democollect.geometry import Pose
 from democollect.recipes import Recipe, RecipeError, available_recipes, load_recipe, recipe_from_yaml
-from democollect.replay.plan import Command, ReplayError, ReplayPlan, nominal_targets, pose_from_row
+from democollect.replay.plan import Command, ReplayError, ReplayPlan, pose_from_row
+from democollect.tasks import Task
 
 STATE = "observation.state"
 ACTION = "action"
@@ -140,14 +141,13 @@ POSE = ("x", "y", "z", "qx", "qy", "qz", "qw")
 
 def find_layout_seed(recipe: Recipe, starts: dict[str, np.ndarray], max_seed: int) -> int | None:
     """The first seed in 0..max_seed whose sim layout puts every object (xy) where `starts` has it."""
-    from democollect.sim.layout import sample_objects
-
     if not starts:
         return None
+    task = Task(recipe)
     keys = list(starts)
     for seed in range(max_seed + 1):
         try:
-            layout = sample_objects(recipe, np.random.default_rng(seed))
+            layout = task.sample_objects(np.random.default_rng(seed))  # the targets' draws come after
         except ValueError:
             return None
         if all(np.linalg.norm(layout[k].position[:2] - starts[k][:2]) <= LAYOUT_MATCH_M for k in keys):
@@ -156,11 +156,14 @@ def find_layout_seed(recipe: Recipe, starts: dict[str, np.ndarray], max_seed: in
 
 
 def _layout_targets(recipe: Recipe, seed: int) -> dict[str, Pose]:
-    from democollect.sim.layout import sample_objects, sample_targets
+    return Task(recipe).layout(seed).targets  # what the workcell's reset(seed) places
 
-    rng = np.random.default_rng(seed)
-    sample_objects(recipe, rng)  # the workcell draws objects first, then targets, from one generator
-    return sample_targets(recipe, rng)
+
+def _nominal_targets(recipe: Recipe) -> dict[str, Pose]:
+    try:
+        return Task(recipe).nominal_targets()
+    except ValueError as e:  # relative_to forms a cycle
+        raise ReplayError(f"recipe {recipe.name}: {e}") from None
 
 
 def _targets(
@@ -185,7 +188,7 @@ def _targets(
         return _layout_targets(rec, found), f"layout of seed {found} (matched to the start poses)", found
     notes.append("the dataset holds no target poses and no sim layout matches its start poses: "
                  "targets at the recipe's nominal poses, so success is only indicative")
-    return nominal_targets(rec), "recipe nominal", 0
+    return _nominal_targets(rec), "recipe nominal", 0
 
 
 def plan_from_dataset(
@@ -260,7 +263,7 @@ def plan_from_dataset(
     if unseen:
         notes.append(f"never seen in the episode, placed by the layout of seed {seed}: {', '.join(unseen)}")
 
-    joints = state[0, s_joints] if len(s_joints) == 7 else None
+    joints = state[0, s_joints] if len(s_joints) == rec.robot.n_joints else None  # the recipe's backend's joints
     return ReplayPlan(
         recipe=rec,
         source=f"{root} episode {episode}",

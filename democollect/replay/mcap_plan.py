@@ -44,7 +44,6 @@ from democollect.replay.plan import Command, ReplayError, ReplayPlan, exact_pose
 from democollect.robots.sim_panda import SNAPSHOT_FORMAT
 
 TIMINGS = ("auto", "steps", "ticks", "log")
-N_JOINTS = 7
 
 
 def recipe_of(metadata: dict[str, str], source: str) -> Recipe:
@@ -75,8 +74,10 @@ def _sim_step(m: dict) -> int | None:
     return step
 
 
-def _parse_states(msgs: list, dropped: Counter) -> list[tuple[int, np.ndarray, float, np.ndarray | None,
-                                                              np.ndarray | None, int | None]]:
+def _parse_states(msgs: list, dropped: Counter, n_joints: int
+                  ) -> list[tuple[int, np.ndarray, float, np.ndarray | None, np.ndarray | None, int | None]]:
+    """(t, ee position, width, joints, joint velocities, sim_step) per state; joint vectors not of
+    `n_joints` (the recipe's backend's) values are left out (None)."""
     out = []
     for t, m in msgs:
         try:
@@ -90,8 +91,8 @@ def _parse_states(msgs: list, dropped: Counter) -> list[tuple[int, np.ndarray, f
         except (KeyError, TypeError, ValueError, AttributeError):
             dropped[ROBOT_STATE] += 1
             continue
-        q_ok = q.shape == (N_JOINTS,) and bool(np.all(np.isfinite(q)))
-        dq_ok = dq.shape == (N_JOINTS,) and bool(np.all(np.isfinite(dq)))
+        q_ok = q.shape == (n_joints,) and bool(np.all(np.isfinite(q)))
+        dq_ok = dq.shape == (n_joints,) and bool(np.all(np.isfinite(dq)))
         out.append((int(t), pose.position, width, q if q_ok else None, dq if dq_ok else None, step))
     out.sort(key=lambda r: r[0])
     return out
@@ -199,7 +200,7 @@ def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
     recipe = recipe_of(episode.metadata, str(path))
 
     dropped: Counter[str] = Counter()
-    states = _parse_states(episode.topic(ROBOT_STATE), dropped)
+    states = _parse_states(episode.topic(ROBOT_STATE), dropped, recipe.robot.n_joints)
     commands = _parse_commands(episode.topic(ROBOT_COMMAND), dropped)
     if len(states) < 2:
         raise ReplayError(f"{path}: fewer than 2 usable {ROBOT_STATE} messages: nothing to compare the replay with")

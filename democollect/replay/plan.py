@@ -14,7 +14,7 @@ import numpy as np
 from democollect.errors import DemocollectError
 from democollect.geometry import Pose
 from democollect.recipes import Recipe
-from democollect.success import evaluate_conditions
+from democollect.tasks import Task
 
 
 class ReplayError(DemocollectError, ValueError):
@@ -68,7 +68,7 @@ class ReplayPlan:
     def recorded_success(self) -> bool | None:
         """The recipe's success on the last recorded poses (None when an object was never seen)."""
         poses = {**self.final_objects, **self.targets}
-        results = evaluate_conditions(self.recipe, poses)
+        results = Task(self.recipe).evaluate(poses)
         if any(r.detail.startswith("not seen") for r in results):
             return None
         return all(r.ok for r in results)
@@ -103,23 +103,3 @@ def pose_from_row(v: np.ndarray) -> Pose:
         raise ValueError("pose row needs 7 finite numbers")
     return Pose(v[:3], v[3:7])
 
-
-def nominal_targets(recipe: Recipe) -> dict[str, Pose]:
-    """Target poses without randomisation (relative_to resolved), in recipe order."""
-    specs = {t.key: t for t in recipe.targets}
-    out: dict[str, Pose] = {}
-
-    def resolve(key: str, depth: int) -> Pose:
-        if key in out:
-            return out[key]
-        if depth > len(specs):
-            raise ReplayError(f"recipe {recipe.name}: targets' relative_to forms a cycle at {key!r}")
-        spec = specs[key]
-        local = spec.pose.to_pose()
-        pose = local if spec.relative_to is None else resolve(spec.relative_to, depth + 1).compose(local)
-        out[key] = pose
-        return pose
-
-    for key in specs:
-        resolve(key, 0)
-    return {k: out[k] for k in specs}

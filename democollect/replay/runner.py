@@ -26,7 +26,7 @@ import numpy as np
 from democollect.geometry import Pose
 from democollect.recipes import CameraSpec
 from democollect.replay.plan import ReplayError, ReplayPlan
-from democollect.success import evaluate_conditions, half_height
+from democollect.tasks import half_height
 from democollect.video import Mp4Writer, VideoError
 
 DEFAULT_VIDEO_FPS = 15.0
@@ -158,8 +158,9 @@ def run_plan(
         errors, grip_errors, n_commands, final = run(cell, plan, pacer, writer, spec, video_fps)
         frames = writer.close().frames if writer is not None else 0
         writer = None
-        success = cell.is_success()
-        details = [f"{'ok' if r.ok else 'no'}: {r.detail}" for r in evaluate_conditions(plan.recipe, cell.poses())]
+        results = cell.task.evaluate(cell.poses())
+        success = all(r.ok for r in results)
+        details = [r.line for r in results]
     except VideoError as e:
         raise ReplayError(f"{plan.source}: the video could not be written: {e}") from None
     finally:

@@ -16,7 +16,14 @@ from democollect.geometry import Pose
 
 @runtime_checkable
 class Arm(Protocol):
-    """An arm that tracks a goal end-effector pose in the world frame."""
+    """An arm that tracks a goal end-effector pose in the world frame.
+
+    Its joints are the backend's: `joint_names` (the order of every joint vector) and
+    `joint_limits`, (n, 2) lower and upper positions (rad). Nothing assumes a count.
+    """
+
+    joint_names: tuple[str, ...]
+    joint_limits: np.ndarray
 
     def go_to_pose(self, pose: Pose) -> None:
         """Set the goal end-effector pose; returns at once, the arm tracks it."""
@@ -25,10 +32,10 @@ class Arm(Protocol):
         """Current end-effector pose."""
 
     def get_joint_positions(self) -> np.ndarray:
-        """Joint positions (rad), shape (7,)."""
+        """Joint positions (rad), shape (len(joint_names),)."""
 
     def get_joint_velocities(self) -> np.ndarray:
-        """Joint velocities (rad/s), shape (7,)."""
+        """Joint velocities (rad/s), shape (len(joint_names),)."""
 
     def hold(self) -> None:
         """Stop and hold the current pose (the goal becomes where the arm is)."""

@@ -365,8 +365,13 @@ def open_inspire_hand(settings: HandSettings, port: SerialPort | None = None) ->
     )
 
 
-def make_five_finger_hand(settings: Mapping[str, Any], port: SerialPort | None = None) -> InspireHand:
-    """The hand a recipe's `robot.settings` describes (`hand_port`, `hand_baudrate` ...)."""
+def make_five_finger_hand(settings: Any, port: SerialPort | None = None) -> InspireHand:
+    """The hand a recipe's `robot.settings` describes (`hand_port`, `hand_baudrate` ...).
+
+    `settings` is a mapping or a backend's typed settings (robots.settings_five_finger.FiveFingerOptions).
+    """
+    if hasattr(settings, "model_dump"):  # typed settings: unset keys (None) take HandSettings' defaults
+        settings = settings.model_dump(exclude_none=True)
     return open_inspire_hand(HandSettings.from_settings(settings), port)
 
 

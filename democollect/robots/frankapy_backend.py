@@ -24,90 +24,29 @@ differs (the sim URDF's grasp target sits 0.105 m from the hand, 1.6 mm further 
     world_T_ee = base_pose * base_T_tool * tool_T_ee        (base_pose = recipe.robot.base_pose)
 
 FrankaPy, rospy and autolab_core are imported when the backend is built, never at import
-time; without them the constructor raises BackendUnavailable.
+time; without them the constructor raises BackendUnavailable. The settings (`robot.settings`)
+are `settings_frankapy.FrankaPyOptions`, checked when the recipe loads.
 """
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, fields
 from types import SimpleNamespace
-from typing import Any, Callable, Mapping
+from typing import Any, Callable
 
 import numpy as np
 
-from democollect.geometry import Pose, quat_from_axis_angle
-from democollect.recipes import Recipe, RobotSpec
+from democollect.geometry import Pose
 from democollect.robots.base import Hand
 from democollect.robots.errors import BackendUnavailable
-from democollect.robots.five_finger import HAND_SETTING_KEYS, HandGripper, make_five_finger_hand
+from democollect.robots.five_finger import HandGripper, make_five_finger_hand
+from democollect.robots.settings import RobotSettings
+from democollect.robots.settings_frankapy import FrankaPyOptions, FrankaPySettings
 
 TOOL_FRAME = "franka_tool"
 WORLD_FRAME = "world"
 UNAVAILABLE = "the frankapy backend needs FrankaPy and ROS: see docs/hardware.md"
-
-
-@dataclass(frozen=True)
-class FrankaPySettings:
-    """The frankapy backend's keys in `robot.settings` (docs/hardware.md lists them)."""
-
-    ros_topic: str = ""  # "" = FrankaConstants.DEFAULT_SENSOR_PUBLISHER_TOPIC (robot_num 1)
-    ros_node_name: str = "democollect_station"
-    robot_num: int = 1
-    pose_duration_s: float = 1000.0  # life of one dynamic skill (the reference used 1000 s)
-    buffer_time_s: float = 10.0  # FrankaPy's termination buffer after the duration
-    skill_check_s: float = 1.0  # how often to ask FrankaPy whether the skill still runs
-    translational_stiffness: float = 0.0  # N/m, 0 = FrankaPy's default (600)
-    rotational_stiffness: float = 0.0  # N m/rad, 0 = FrankaPy's default (50)
-    ignore_virtual_walls: bool = False  # FrankaPy's own walls, checked when a skill starts
-    gripper_speed: float = 0.15  # m/s, as the reference
-    gripper_force: float = 60.0  # N, used when grasping
-    gripper_grasp: bool = False  # close with a grasp (force) action instead of a move
-    gripper_deadband: float = 0.001  # m: a goal this close to the last one sent is not re-sent
-    gripper_state_topic: str = ""  # "" = /franka_gripper_<robot_num>/joint_states; "frankapy" = get_gripper_width()
-    tool_offset_x: float = 0.0  # m, our EE origin in FrankaPy's tool frame
-    tool_offset_y: float = 0.0
-    tool_offset_z: float = 0.0
-    tool_offset_yaw_deg: float = 0.0  # our EE frame turned about the tool z axis
-    home_on_start: bool = False  # move to robot.home_joints when the backend is built
-    home_duration_s: float = 5.0
-
-    @classmethod
-    def from_settings(cls, settings: Mapping[str, Any]) -> "FrankaPySettings":
-        """Typed settings from `robot.settings`; an unknown key or a wrong type names the key."""
-        own = {f.name: f for f in fields(cls)}
-        unknown = sorted(set(settings) - set(own) - HAND_SETTING_KEYS)
-        if unknown:
-            raise ValueError(
-                f"robot.settings.{unknown[0]}: unknown setting for the frankapy backend "
-                f"(known: {', '.join(sorted(own))}, {', '.join(sorted(HAND_SETTING_KEYS))})"
-            )
-        values: dict[str, Any] = {}
-        for key, f in own.items():
-            if key not in settings:
-                continue
-            v, kind = settings[key], type(f.default)
-            if kind is float and isinstance(v, int) and not isinstance(v, bool):
-                v = float(v)
-            if type(v) is not kind:
-                raise ValueError(f"robot.settings.{key} must be of type {kind.__name__}, got {v!r}")
-            if kind is float and not math.isfinite(v):
-                raise ValueError(f"robot.settings.{key} must be finite, got {v}")
-            values[key] = v
-        s = cls(**values)
-        for key in ("pose_duration_s", "buffer_time_s", "gripper_speed", "home_duration_s"):
-            if getattr(s, key) <= 0:
-                raise ValueError(f"robot.settings.{key} must be > 0, got {getattr(s, key)}")
-        for key in ("skill_check_s", "gripper_force", "gripper_deadband", "translational_stiffness", "rotational_stiffness"):
-            if getattr(s, key) < 0:
-                raise ValueError(f"robot.settings.{key} must be >= 0, got {getattr(s, key)}")
-        return s
-
-    def tool_T_ee(self) -> Pose:
-        """Our EE frame in FrankaPy's tool frame."""
-        yaw = math.radians(self.tool_offset_yaw_deg)
-        return Pose([self.tool_offset_x, self.tool_offset_y, self.tool_offset_z], quat_from_axis_angle([0, 0, 1], yaw))
 
 
 def _import_vendor() -> SimpleNamespace:
@@ -152,9 +91,11 @@ def xyzw_to_wxyz(q: np.ndarray) -> np.ndarray:
 class FrankaPyArm:
     """The Panda arm tracking goals through one streamed dynamic pose skill (implements robots.base.Arm)."""
 
-    def __init__(self, vendor: SimpleNamespace, fa: Any, spec: RobotSpec, settings: FrankaPySettings,
+    def __init__(self, vendor: SimpleNamespace, fa: Any, spec: FrankaPySettings, settings: FrankaPyOptions,
                  clock: Callable[[], float]) -> None:
         self._v = vendor
+        self.joint_names = spec.joint_names
+        self.joint_limits = spec.joint_limits
         self._fa = fa
         self._s = settings
         self._clock = clock
@@ -210,12 +151,12 @@ class FrankaPyArm:
         return self.tool_to_world(base_T_tool)
 
     def get_joint_positions(self) -> np.ndarray:
-        """Joint positions (rad), shape (7,)."""
-        return np.asarray(self._fa.get_joints(), dtype=float).reshape(7)
+        """Joint positions (rad), one per `joint_names`."""
+        return np.asarray(self._fa.get_joints(), dtype=float).reshape(len(self.joint_names))
 
     def get_joint_velocities(self) -> np.ndarray:
-        """Joint velocities (rad/s), shape (7,)."""
-        return np.asarray(self._fa.get_joint_velocities(), dtype=float).reshape(7)
+        """Joint velocities (rad/s), one per `joint_names`."""
+        return np.asarray(self._fa.get_joint_velocities(), dtype=float).reshape(len(self.joint_names))
 
     def hold(self) -> None:
         """Stop where the arm is: the current pose becomes the streamed goal."""
@@ -290,7 +231,7 @@ class FrankaPyArm:
 class FrankaPyGripper:
     """The Franka Hand's gripper through FrankaPy (implements robots.base.Gripper)."""
 
-    def __init__(self, vendor: SimpleNamespace, fa: Any, spec: RobotSpec, settings: FrankaPySettings) -> None:
+    def __init__(self, vendor: SimpleNamespace, fa: Any, spec: FrankaPySettings, settings: FrankaPyOptions) -> None:
         self._fa = fa
         self._s = settings
         self.max_width = float(min(spec.gripper_max_width, vendor.FC.GRIPPER_WIDTH_MAX))
@@ -349,12 +290,13 @@ class FrankaPyBackend:
 
     name = "frankapy"
 
-    def __init__(self, recipe: Recipe | RobotSpec, clock: Callable[[], float] = time.monotonic,
+    def __init__(self, recipe: Any, clock: Callable[[], float] = time.monotonic,
                  hand: Hand | None = None) -> None:
-        spec = recipe.robot if isinstance(recipe, Recipe) else recipe
-        if spec.backend != "frankapy":
+        """`recipe`: a Recipe or its `robot` settings (FrankaPySettings)."""
+        spec = recipe if isinstance(recipe, RobotSettings) else recipe.robot
+        if not isinstance(spec, FrankaPySettings):
             raise ValueError(f"robot.backend is {spec.backend!r}; FrankaPyBackend drives 'frankapy'")
-        self.settings = FrankaPySettings.from_settings(spec.settings)
+        self.settings = spec.settings
         vendor = _import_vendor()
         five_finger = spec.hand == "five_finger"
         if five_finger and hand is None:

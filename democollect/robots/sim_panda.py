@@ -29,10 +29,12 @@ import numpy as np
 import orjson
 
 from democollect.geometry import Pose
-from democollect.recipes import RobotSpec
+from democollect.robots.settings import RobotSettings
+from democollect.robots.settings_sim_panda import SimPandaOptions
 
 PANDA_URDF = "franka_panda/panda.urdf"
 ARM_JOINTS = list(range(7))
+_N_ARM = len(ARM_JOINTS)
 FINGER_JOINTS = (9, 10)
 EE_LINK = 11  # panda_grasptarget, 0.105 m from the hand flange
 ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)  # N m, the Panda's joint torque limits
@@ -59,6 +61,11 @@ def _finite(x: np.ndarray, what: str) -> np.ndarray:
     return x
 
 
+def _sim_options(spec: RobotSettings) -> SimPandaOptions:
+    """The sim's own settings; the sim's defaults for another backend's recipe (a hardware episode replayed)."""
+    return spec.settings if isinstance(spec.settings, SimPandaOptions) else SimPandaOptions()
+
+
 def _rotation_error(goal_q: tuple, q: tuple) -> tuple[float, float, float]:
     """Axis-angle vector (world frame) rotating orientation q onto goal_q."""
     gx, gy, gz, gw = goal_q
@@ -80,7 +87,7 @@ def _rotation_error(goal_q: tuple, q: tuple) -> tuple[float, float, float]:
 class SimPandaArm:
     """The Panda's 7 joints tracking a goal end-effector pose (implements robots.base.Arm)."""
 
-    def __init__(self, client, body: int, spec: RobotSpec, physics_dt: float) -> None:
+    def __init__(self, client, body: int, spec: RobotSettings, physics_dt: float) -> None:
         self._c = client
         self._gains = [POSITION_GAIN] * len(ARM_JOINTS)
         self._max_step = float(spec.max_joint_velocity) * physics_dt / POSITION_GAIN
@@ -102,8 +109,14 @@ class SimPandaArm:
         """Drive this Panda body (after the world was rebuilt)."""
         self._body = body
         info = [self._c.getJointInfo(body, j) for j in ARM_JOINTS]
+        self.joint_names = tuple(i[1].decode("utf-8") for i in info)
         self.lower = np.array([i[8] for i in info])
         self.upper = np.array([i[9] for i in info])
+
+    @property
+    def joint_limits(self) -> np.ndarray:
+        """(7, 2) lower and upper joint positions (rad), from the URDF."""
+        return np.stack([self.lower, self.upper], axis=1)
 
     # --- the Arm protocol -------------------------------------------------------------
     def go_to_pose(self, pose: Pose) -> None:
@@ -123,7 +136,7 @@ class SimPandaArm:
         return Pose(s[4], s[5])
 
     def get_joint_positions(self) -> np.ndarray:
-        """Joint positions (rad), shape (7,)."""
+        """Joint positions (rad), shape (7,) (`joint_names`)."""
         return np.array([s[0] for s in self._c.getJointStates(self._body, ARM_JOINTS)])
 
     def get_joint_velocities(self) -> np.ndarray:
@@ -197,8 +210,8 @@ class SimPandaArm:
             k = MAX_STEP_ROT / n
             rx, ry, rz = rx * k, ry * k, rz * k
         jac_lin, jac_ang = c.calculateJacobian(body, EE_LINK, _ZERO3, q_all, self._zeros, self._zeros)
-        jac = np.array(jac_lin + jac_ang)[:, :7]
-        q = np.array(q_all[:7])
+        jac = np.array(jac_lin + jac_ang)[:, :_N_ARM]
+        q = np.array(q_all[:_N_ARM])
         pull = NULLSPACE_GAIN * (self.home - q)
         # dq = J+ e + (I - J+ J) pull = pull + J+ (e - J pull), J+ = J^T (J J^T + l^2 I)^-1
         y = np.linalg.solve(jac @ jac.T + self._damp, np.array([ex, ey, ez, rx, ry, rz]) - jac @ pull)
@@ -224,13 +237,14 @@ class SimPandaArm:
 class SimPandaGripper:
     """The Panda's two fingers as one parallel gripper (implements robots.base.Gripper)."""
 
-    def __init__(self, client, body: int, spec: RobotSpec) -> None:
+    def __init__(self, client, body: int, spec: RobotSettings) -> None:
         self._c = client
         self._body = body
         limit = 2.0 * client.getJointInfo(body, FINGER_JOINTS[0])[9]  # 0.04 m per finger
         self.max_width = float(min(spec.gripper_max_width, limit))
-        self.force = float(spec.settings.get("finger_force", 20.0))  # N per finger
-        self.speed = float(spec.settings.get("finger_speed", 0.05))  # m/s per finger
+        options = _sim_options(spec)
+        self.force = float(options.finger_force)  # N per finger
+        self.speed = float(options.finger_speed)  # m/s per finger
         self._goal = self.max_width
 
     def bind(self, body: int) -> None:
@@ -301,13 +315,13 @@ class SimPandaBackend:
 
     name = "sim_panda"
 
-    def __init__(self, client, spec: RobotSpec, physics_hz: float = 240.0, ik_hz: float | None = None) -> None:
+    def __init__(self, client, spec: RobotSettings, physics_hz: float = 240.0, ik_hz: float | None = None) -> None:
         if physics_hz <= 0:
             raise ValueError(f"physics_hz must be > 0, got {physics_hz}")
         self._c = client
         self.physics_hz = float(physics_hz)
         self.physics_dt = 1.0 / self.physics_hz
-        ik_hz = float(spec.settings.get("ik_hz", ik_hz if ik_hz is not None else physics_hz))
+        ik_hz = float(_sim_options(spec).get("ik_hz", ik_hz if ik_hz is not None else physics_hz))
         if ik_hz <= 0:
             raise ValueError(f"ik_hz must be > 0, got {ik_hz}")
         self.ik_hz = min(ik_hz, self.physics_hz)

@@ -11,6 +11,8 @@ live, and a stop press from the headset ends it.
 
 from __future__ import annotations
 
+from enum import StrEnum
+
 import queue
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
@@ -26,8 +28,24 @@ from democollect.core.station import StationCore
 from democollect.episodes.mcap_tap import McapTap
 
 COMMANDS = ("start_stop", "success", "failure", "discard", "pause", "quit")
+
+
+class Label(StrEnum):
+    """How an episode ended (recorded as its value in the metadata and /episode/event)."""
+
+    SUCCESS = "success"
+    FAILURE = "failure"
+    DISCARDED = "discarded"  # deleted; it does not count
+    ERROR = "error"  # the recording failed
+
+    @property
+    def kept(self) -> bool:
+        """A demonstration that is kept (and counts towards the planned episodes)."""
+        return self in (Label.SUCCESS, Label.FAILURE)
+
+
 STATUS_INTERVAL_S = 0.2  # how often the status view gets a snapshot (and on every state change)
-_LABELS = {"success": EpisodeLabel.SUCCESS, "failure": EpisodeLabel.FAILURE, "discarded": EpisodeLabel.DISCARDED}
+_LABELS = {Label.SUCCESS: EpisodeLabel.SUCCESS, Label.FAILURE: EpisodeLabel.FAILURE, Label.DISCARDED: EpisodeLabel.DISCARDED}
 
 
 @dataclass
@@ -51,7 +69,7 @@ class EpisodeResult:
 
     index: int
     path: Path | None
-    label: str  # success | failure | discarded | error
+    label: Label
     duration_s: float
     reason: str
     recording: RecordingSummary | None = None
@@ -69,7 +87,7 @@ class SessionSummary:
     @property
     def kept(self) -> list[EpisodeResult]:
         """Episodes kept (labelled success or failure; with a file when recording)."""
-        return [e for e in self.episodes if e.label in ("success", "failure")]
+        return [e for e in self.episodes if Label(e.label).kept]
 
 
 class RecordingFailed(DemocollectError, RuntimeError):
@@ -167,7 +185,7 @@ class EpisodeManager:
         finally:
             if self.state == EpisodeState.RECORDING:
                 # kept, labelled failure: an episode cut short is no demonstration of success
-                self._finish("error" if self.summary.error else "failure", "session ended during the episode", reset=False)
+                self._finish(Label.ERROR if self.summary.error else Label.FAILURE, "session ended during the episode", reset=False)
             self.state = EpisodeState.DONE
             self._publish_status()
             self.station.step()  # let the headset see DONE
@@ -193,7 +211,7 @@ class EpisodeManager:
         if cmd == "quit":
             self.summary.quit = True
             if self.state == EpisodeState.RECORDING:
-                self._finish("failure", "quit during the episode (kept, labelled failure)", reset=False)
+                self._finish(Label.FAILURE, "quit during the episode (kept, labelled failure)", reset=False)
         elif cmd == "pause":
             self.station.set_paused(not self.station.paused)
         elif cmd == "start_stop":
@@ -210,7 +228,7 @@ class EpisodeManager:
                     self._finish(cmd, f"marked {cmd} by the operator")
         elif cmd == "discard":
             if self.state == EpisodeState.RECORDING or self._awaiting_label:
-                self._finish("discarded", "discarded by the operator; it will be re-recorded")
+                self._finish(Label.DISCARDED, "discarded by the operator; it will be re-recorded")
 
     # --- transitions ---------------------------------------------------------------------
 
@@ -234,7 +252,7 @@ class EpisodeManager:
         """Recording ends; the label is the operator's, else the recipe's (sim), else asked for."""
         label = self._label
         if label is None and self.station.rig.success is not None:
-            label = "success" if self.station.rig.success() else "failure"
+            label = Label.SUCCESS if self.station.rig.success() else Label.FAILURE
             reason += f"; labelled {label} by the recipe's success condition"
         if label is None:
             self._awaiting_label = True
@@ -244,7 +262,8 @@ class EpisodeManager:
             return
         self._finish(label, reason)
 
-    def _finish(self, label: str, reason: str, reset: bool = True) -> None:
+    def _finish(self, label: Label | str, reason: str, reset: bool = True) -> None:
+        label = Label(label)
         rec, path = self._recorder, self._path
         self._awaiting_label = False
         self.state = EpisodeState.IDLE
@@ -253,12 +272,12 @@ class EpisodeManager:
         summary = None
         if rec is not None:
             t_ns = self.clock.time_ns()
-            if label in ("success", "failure"):
+            if Label(label).kept:
                 rec.log(ch.EPISODE_EVENT, streams.episode_event("label", self.index, label, reason), t_ns)
-            rec.log(ch.EPISODE_EVENT, streams.episode_event("stop", self.index, label if label in ("success", "failure") else None, reason), t_ns)
-            summary = rec.close({"stop_time_ns": str(t_ns), "label": label})
+            rec.log(ch.EPISODE_EVENT, streams.episode_event("stop", self.index, str(label) if Label(label).kept else None, reason), t_ns)
+            summary = rec.close({"stop_time_ns": str(t_ns), "label": str(label)})
         self._recorder = None
-        if label == "discarded" and path is not None:
+        if label == Label.DISCARDED and path is not None:
             path.unlink(missing_ok=True)
             path = None
         details = self.station.rig.success_details
@@ -273,7 +292,7 @@ class EpisodeManager:
         if rec is not None and rec.failed:
             self.station.hold()
             error = rec.error or f"recorder dropped {rec.dropped} messages"
-            self._finish("error", f"recording failed: {error}", reset=False)
+            self._finish(Label.ERROR, f"recording failed: {error}", reset=False)
             raise RecordingFailed(f"recording failed: {error}; the robot holds; the file so far is kept at {self._path}")
         if self.elapsed_s >= self.time_limit_s:
             self._stop(f"time limit of {self.time_limit_s:.0f} s")

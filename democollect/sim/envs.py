@@ -4,9 +4,10 @@ The action is what the headset sends: an absolute goal end-effector pose plus a 
 gripper width, flattened as [x, y, z, qx, qy, qz, qw, width] (world frame; the
 quaternion is normalised, positions are clipped to the workspace box). The
 observation is the robot state plus the object and target poses (recipe order, each
-[x, y, z, qx, qy, qz, qw]). `info["is_success"]` is the recipe's success test; the
-reward is 1 on success and 0 otherwise, an episode terminates on success and is
-truncated at the recipe's time limit.
+[x, y, z, qx, qy, qz, qw]). As in panda-gym, the env composes the robot (the workcell's
+sim Panda) with a task (`democollect.tasks.Task`: the layout of each reset and the success
+test). `info["is_success"]` is the task's success test; the reward is 1 on success and 0
+otherwise, an episode terminates on success and is truncated at the recipe's time limit.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from gymnasium import spaces
 from democollect.geometry import Pose
 from democollect.recipes import CameraSpec, Recipe, load_recipe
 from democollect.sim.workcell import Workcell
+from democollect.tasks import Task
 
 DEFAULT_CAMERA = CameraSpec(name="default", position=[1.3, 0.0, 0.6], look_at=[0.55, 0.0, 0.05])
 FAR = 2.0  # m, goal position bound used when the recipe has no workspace box
@@ -44,13 +46,18 @@ class TeleopEnv(gymnasium.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
-    def __init__(self, task: str | Recipe = "stack_blocks", render_mode: str | None = None, control_hz: float | None = None) -> None:
+    def __init__(
+        self, task: str | Recipe | Task = "stack_blocks", render_mode: str | None = None, control_hz: float | None = None
+    ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}, got {render_mode!r}")
-        self.recipe = task if isinstance(task, Recipe) else load_recipe(task)
+        if not isinstance(task, Task):
+            task = Task(task if isinstance(task, Recipe) else load_recipe(task))
+        self.task = task
+        self.recipe = task.recipe
         self.render_mode = render_mode
         self.control_hz = float(control_hz or self.recipe.rates.control_hz)
-        self.workcell = Workcell(self.recipe, seed=0)
+        self.workcell = Workcell(self.recipe, seed=0, task=task)
         self.camera = self.recipe.cameras[0] if self.recipe.cameras else DEFAULT_CAMERA
         self.metadata = {**self.metadata, "render_fps": self.camera.fps}
         box = self.recipe.workspace.box
@@ -92,7 +99,7 @@ class TeleopEnv(gymnasium.Env):
         return out
 
     def _info(self) -> dict[str, Any]:
-        return {"is_success": self.workcell.is_success(), "time": self.workcell.time}
+        return {"is_success": self.task.is_success(self.workcell.poses()), "time": self.workcell.time}
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         """New layout; with a seed the episode is a function of it (and later resets follow from it)."""

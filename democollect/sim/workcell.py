@@ -2,7 +2,7 @@
 and its targets (translucent, visual-only boxes).
 
 Reproducible: `reset(seed)` builds the world anew (about 0.1 s) and places everything from
-a layout drawn from the seed, so the same seed and the same commands give the same
+the layout the recipe's `Task` (democollect/tasks) draws from the seed, so the same seed and the same commands give the same
 trajectory bit for bit. The workcell is also the robot's `SimWorld`: a snapshot of the
 robot (`robot.sim_snapshot()`) holds the target poses too, and restoring one rebuilds
 this world first.
@@ -19,8 +19,7 @@ from democollect.recipes import CameraSpec, Recipe
 from democollect.robots.sim_panda import SimPandaBackend
 from democollect.sim import camera as _camera
 from democollect.sim.bullet import BulletClient
-from democollect.sim.layout import sample_objects, sample_targets
-from democollect.success import evaluate_conditions, is_success
+from democollect.tasks import Task
 
 GRAVITY = 9.81
 TABLE_EXTENT = ((-0.3, 1.1), (-0.6, 0.6))  # m, x and y range of the table top
@@ -33,8 +32,11 @@ SETTLE_S = 0.1  # physics time after placing objects, before the episode starts
 class Workcell:
     """A recipe's scene in pybullet, with the sim Panda as `robot`."""
 
-    def __init__(self, recipe: Recipe, seed: int = 0, ik_hz: float | None = None) -> None:
+    def __init__(self, recipe: Recipe, seed: int = 0, ik_hz: float | None = None, task: Task | None = None) -> None:
+        if task is not None and task.recipe != recipe:
+            raise ValueError(f"task is of recipe {task.recipe.name!r}, the workcell's is {recipe.name!r}")
         self.recipe = recipe
+        self.task = task if task is not None else Task(recipe)  # the layout and the success conditions
         self.physics_dt = 1.0 / recipe.rates.physics_hz
         self.client = BulletClient()
         self._ik_hz = ik_hz if ik_hz is not None else recipe.rates.control_hz
@@ -121,9 +123,9 @@ class Workcell:
         if not self._fresh:
             self._build()
         self._fresh = False
-        objects = sample_objects(self.recipe, self._rng)
-        self._targets = sample_targets(self.recipe, self._rng)
-        for key, pose in objects.items():
+        layout = self.task.sample_layout(self._rng)
+        self._targets = dict(layout.targets)
+        for key, pose in layout.objects.items():
             self._place(self._object_ids[key], pose)
         for key, pose in self._targets.items():
             self._place(self._target_ids[key], pose)
@@ -196,11 +198,11 @@ class Workcell:
 
     def is_success(self) -> bool:
         """True when every success condition of the recipe holds now."""
-        return is_success(self.recipe, self.poses())
+        return self.task.is_success(self.poses())
 
     def success_details(self) -> list[str]:
         """One readable line per success condition (for reports)."""
-        return [f"{'ok' if r.ok else 'no'}: {r.detail}" for r in evaluate_conditions(self.recipe, self.poses())]
+        return self.task.success_details(self.poses())
 
     def render(self, camera: CameraSpec, show_targets: bool = False) -> np.ndarray:
         """HxWx3 uint8 RGB image from a recipe camera.

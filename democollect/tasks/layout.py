@@ -1,10 +1,15 @@
 """Where a recipe's objects and targets start: nominal poses plus the recipe's randomisation.
 
-Pure numpy (no pybullet): the same seed gives the same layout, and physical objects
-never start overlapping one another.
+Pure numpy (no pybullet): the same generator state gives the same layout, and physical
+objects never start overlapping one another. The order of the random draws is part of
+the contract (recorded seeds replay their layouts): objects in recipe order, each retried
+until it fits, then one draw per target in recipe order.
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -13,6 +18,19 @@ from democollect.recipes import ObjectSpec, Randomization, Recipe, TargetSpec
 
 CLEARANCE = 0.01  # m kept free between the footprints of two objects
 MAX_TRIES = 200
+
+
+@dataclass(frozen=True)
+class Layout:
+    """One episode's start: object and target poses, by key, in recipe order."""
+
+    objects: dict[str, Pose]
+    targets: dict[str, Pose]
+
+    @property
+    def poses(self) -> dict[str, Pose]:
+        """Objects and targets together, as the success conditions want them."""
+        return {**self.objects, **self.targets}
 
 
 def _jitter(pose: Pose, r: Randomization, rng: np.random.Generator) -> Pose:
@@ -53,11 +71,12 @@ def sample_objects(recipe: Recipe, rng: np.random.Generator) -> dict[str, Pose]:
     return placed
 
 
-def sample_targets(recipe: Recipe, rng: np.random.Generator) -> dict[str, Pose]:
-    """Target poses, randomised; a target with `relative_to` is an offset in its parent's frame."""
-    # one draw per target in recipe order, so the draws do not depend on the resolve order
-    local = {t.key: _jitter(t.pose.to_pose(), t.randomize, rng) for t in recipe.targets}
-    specs: dict[str, TargetSpec] = {t.key: t for t in recipe.targets}
+def resolve_targets(targets: list[TargetSpec], local: Mapping[str, Pose]) -> dict[str, Pose]:
+    """World poses of targets whose `local` pose is an offset from their `relative_to` parent's.
+
+    ValueError when `relative_to` forms a cycle.
+    """
+    specs: dict[str, TargetSpec] = {t.key: t for t in targets}
     resolved: dict[str, Pose] = {}
 
     def resolve(key: str, chain: tuple[str, ...]) -> Pose:
@@ -72,4 +91,22 @@ def sample_targets(recipe: Recipe, rng: np.random.Generator) -> dict[str, Pose]:
 
     for key in specs:
         resolve(key, ())
-    return {t.key: resolved[t.key] for t in recipe.targets}
+    return {t.key: resolved[t.key] for t in targets}
+
+
+def sample_targets(recipe: Recipe, rng: np.random.Generator) -> dict[str, Pose]:
+    """Target poses, randomised; a target with `relative_to` is an offset in its parent's frame."""
+    # one draw per target in recipe order, so the draws do not depend on the resolve order
+    local = {t.key: _jitter(t.pose.to_pose(), t.randomize, rng) for t in recipe.targets}
+    return resolve_targets(recipe.targets, local)
+
+
+def nominal_targets(recipe: Recipe) -> dict[str, Pose]:
+    """Target poses without randomisation (relative_to resolved), in recipe order."""
+    return resolve_targets(recipe.targets, {t.key: t.pose.to_pose() for t in recipe.targets})
+
+
+def sample_layout(recipe: Recipe, rng: np.random.Generator) -> Layout:
+    """Objects, then targets, drawn from one generator (the workcell's order)."""
+    objects = sample_objects(recipe, rng)
+    return Layout(objects, sample_targets(recipe, rng))
