@@ -294,7 +294,6 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
         from rich.progress import Progress
 
         bar = Progress(transient=True)
-    _check_export_inputs(inputs)  # fails in a second, before lerobot is imported
     if bar is not None:
         with bar:
             task_id = bar.add_task("exporting", total=None)
@@ -313,22 +312,6 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
     ])
     for s in data["skipped_reasons"]:
         click.echo(f"  skipped {s['path']}: {s['reason']}")
-
-
-def _check_export_inputs(inputs: tuple[Path, ...]) -> None:
-    """DemocollectError when none of the inputs is a complete democollect recording."""
-    from democollect.episodes.inspect import recording_problem
-    from democollect.export.lerobot_export import find_recordings
-
-    files = find_recordings(inputs)
-    if not files:
-        raise DemocollectError(f"no recordings (*.mcap) found in {', '.join(map(str, inputs))}")
-    problems = [recording_problem(f) for f in files]
-    if all(problems):
-        if len(problems) == 1:
-            raise DemocollectError(f"nothing to export: {problems[0]}")
-        raise DemocollectError(f"nothing to export: none of the {len(files)} recordings can be read"
-                               + "".join(f"\n  {p}" for p in problems[:20]))
 
 
 @main.command("replay")

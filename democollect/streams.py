@@ -59,12 +59,14 @@ def robot_state(pose: Pose, width: float, q: np.ndarray, dq: np.ndarray, *, sim_
     return out
 
 
-SIM_SNAPSHOT_FORMAT = "democollect.sim_panda/1"  # the layout of SimPandaBackend.sim_snapshot() (robots/sim_panda.py)
+def sim_snapshot(sim_step: int, data: bytes) -> dict[str, Any]:
+    """/sim/snapshot: the sim's whole state at physics step `sim_step` (the recorder writes the bytes as base64).
 
-
-def sim_snapshot(sim_step: int, data: bytes, format: str = SIM_SNAPSHOT_FORMAT) -> dict[str, Any]:  # noqa: A002
-    """/sim/snapshot: the sim's whole state at physics step `sim_step` (the recorder writes the bytes as base64)."""
-    return {"sim_step": int(sim_step), "format": format, "data": bytes(data)}
+    `format` is the snapshot's own first line (e.g. "democollect.sim_panda/1"), so it
+    always names the layout of the bytes that follow.
+    """
+    data = bytes(data)
+    return {"sim_step": int(sim_step), "format": data.split(b"\n", 1)[0].decode("ascii", "replace"), "data": data}
 
 
 def object_states(states: list[ObjectState]) -> dict[str, Any]:

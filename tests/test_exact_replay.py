@@ -120,7 +120,7 @@ def test_restore_refuses_what_is_not_a_snapshot_of_this_scene(recipe):
     try:
         data = stack.robot.sim_snapshot()
         assert data.startswith(SNAPSHOT_FORMAT.encode())
-        assert streams.SIM_SNAPSHOT_FORMAT == SNAPSHOT_FORMAT
+        assert streams.sim_snapshot(0, data)["format"] == SNAPSHOT_FORMAT
         with pytest.raises(ValueError, match="not a sim_panda snapshot"):
             other.robot.restore_snapshot(b"junk")
         with pytest.raises(ValueError, match="format"):

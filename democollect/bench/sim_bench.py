@@ -15,9 +15,9 @@ does not distort the figures; the wall-clock real-time factor is reported beside
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
-from democollect.session.manager import EpisodeManager, SessionConfig
+from democollect.session.manager import EpisodeManager
+from democollect.session.runs import sim_run_config
 from democollect.recipes import Recipe, load_recipe
 from democollect.session.stations import open_sim_station
 
@@ -32,8 +32,7 @@ def bench_sim(task: str | Recipe = "stack_blocks", seconds: float = 5.0, seed: i
     if not seconds > 0:
         raise ValueError(f"seconds must be > 0, got {seconds}")
     recipe = task if isinstance(task, Recipe) else load_recipe(task)
-    config = SessionConfig(out_dir=Path("."), episodes=None, seed=seed, headset="sim", auto_start=True,
-                           reset_time_s=0.0, record=False)
+    config = sim_run_config(episodes=None, seed=seed)
     with open_sim_station(recipe, seed=seed) as (station, _headset):
         wall0, cpu0 = time.perf_counter(), time.process_time()
         manager = EpisodeManager(station, config, should_stop=lambda: time.perf_counter() - wall0 >= seconds)

@@ -9,9 +9,8 @@ from __future__ import annotations
 
 from typing import Protocol
 
+from democollect.link.datagrams import Address
 from democollect.link.messages import HeadsetFrame, StationUpdate
-
-Address = tuple[str, int]
 
 
 class Transport(Protocol):

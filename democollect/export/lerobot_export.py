@@ -265,6 +265,19 @@ class _Dataset:
             self.ds.finalize()
 
 
+def _require_a_readable_recording(files: list[Path]) -> None:
+    """ExportError when none of `files` is a complete democollect recording."""
+    from democollect.episodes.inspect import recording_problem
+
+    problems = [recording_problem(f) for f in files]
+    if not all(problems):
+        return
+    if len(problems) == 1:
+        raise ExportError(f"nothing to export: {problems[0]}")
+    raise ExportError(f"nothing to export: none of the {len(files)} recordings can be read"
+                      + "".join(f"\n  {p}" for p in problems[:20]))
+
+
 def export_lerobot(
     inputs: list[Path],
     out: Path,
@@ -302,6 +315,7 @@ def export_lerobot(
     files = find_recordings(inputs)
     if not files:
         raise ExportError(f"no recordings (*.mcap) found in {', '.join(str(p) for p in inputs) or 'the inputs'}")
+    _require_a_readable_recording(files)  # in a second, before lerobot (5-10 s) is imported
     require_lerobot()  # fail before any work if it is missing
     repo_id = repo_id or f"democollect/{out.name}"
 

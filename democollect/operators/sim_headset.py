@@ -110,14 +110,9 @@ class SimulatedHeadset:
         period = 1.0 / self.rate_hz
 
         def frame() -> None:
-            if self._stop.is_set():
-                return
-            self._receive()
-            if self._last is not None and self._last.episode.state == EpisodeState.DONE:
-                return
             now = clock.now()
-            self._send_frame(now)
-            clock.schedule(now + period, frame)
+            if not self._stop.is_set() and self._frame(now):
+                clock.schedule(now + period, frame)
 
         clock.schedule(start, frame)
 
@@ -131,10 +126,8 @@ class SimulatedHeadset:
                 now = self._now()
                 if duration_s is not None and now - start >= duration_s:
                     break
-                self._receive()
-                if self._last is not None and self._last.episode.state == EpisodeState.DONE:
+                if not self._frame(now):
                     break
-                self._send_frame(now)
                 if self.flood:
                     self._wait_for_answer(timeout_s=0.05)
                     continue
@@ -150,6 +143,14 @@ class SimulatedHeadset:
         return self._report
 
     # --- internals -----------------------------------------------------------------------
+
+    def _frame(self, now: float) -> bool:
+        """Take the station's updates and send one frame; False once the station is done."""
+        self._receive()
+        if self._last is not None and self._last.episode.state == EpisodeState.DONE:
+            return False
+        self._send_frame(now)
+        return True
 
     def _receive_until(self, deadline: float) -> None:
         """Take station updates as they arrive (so round trips are timed on arrival) until deadline."""

@@ -87,7 +87,7 @@ class SessionSummary:
     @property
     def kept(self) -> list[EpisodeResult]:
         """Episodes kept (labelled success or failure; with a file when recording)."""
-        return [e for e in self.episodes if Label(e.label).kept]
+        return [e for e in self.episodes if e.label.kept]
 
 
 class RecordingFailed(DemocollectError, RuntimeError):
@@ -272,9 +272,9 @@ class EpisodeManager:
         summary = None
         if rec is not None:
             t_ns = self.clock.time_ns()
-            if Label(label).kept:
+            if label.kept:
                 rec.log(ch.EPISODE_EVENT, streams.episode_event("label", self.index, label, reason), t_ns)
-            rec.log(ch.EPISODE_EVENT, streams.episode_event("stop", self.index, str(label) if Label(label).kept else None, reason), t_ns)
+            rec.log(ch.EPISODE_EVENT, streams.episode_event("stop", self.index, str(label) if label.kept else None, reason), t_ns)
             summary = rec.close({"stop_time_ns": str(t_ns), "label": str(label)})
         self._recorder = None
         if label == Label.DISCARDED and path is not None:

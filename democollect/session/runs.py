@@ -127,6 +127,14 @@ def run_teleop(
     }
 
 
+def sim_run_config(episodes: int | None, seed: int, operator: str = "scripted", out_dir: Path | None = None,
+                   time_limit_s: float | None = None) -> SessionConfig:
+    """A session on the sim clock: the simulated headset starts each episode, no reset wait
+    (no person needs one), recorded to `out_dir` when given."""
+    return SessionConfig(out_dir=Path(out_dir or "."), episodes=episodes, operator=operator, seed=seed, headset="sim",
+                         auto_start=True, reset_time_s=0.0, time_limit_s=time_limit_s, record=out_dir is not None)
+
+
 def run_sim(
     recipe: Recipe,
     operator: str = "scripted",
@@ -154,8 +162,7 @@ def run_sim(
     if rate <= 0:
         raise ValueError(f"rate_hz must be > 0, got {rate}")
     record = out_dir is not None
-    config = SessionConfig(out_dir=Path(out_dir or "."), episodes=episodes, operator=operator, seed=seed, headset="sim",
-                           auto_start=True, reset_time_s=0.0, time_limit_s=time_limit_s, record=record)
+    config = sim_run_config(episodes, seed, operator, out_dir, time_limit_s)
     started = time.perf_counter()
     with open_sim_station(recipe, seed=seed, operator=operator, rate_hz=rate, cameras=record) as (station, headset):
         manager = EpisodeManager(station, config, on_event=on_event)
