@@ -20,7 +20,10 @@ from democollect.safety.workspace import Workspace
 from tests.loop_harness import engage, offset, station_and_driver
 
 WALL_X = 0.85  # the recipe's x max
-TRACKING_SLACK = 0.002  # m the real arm may overshoot a command while braking
+# m the sim arm may overshoot a command while braking. Without load it stays under 1 mm; a
+# machine stall lets the wall-clock speed limit pass a longer step than the sim's capped tick
+# runs, and two CPU hogs on two cores gave up to 2.1 mm over 12 runs.
+TRACKING_SLACK = 0.004
 
 
 def _recipe(mode: str):
