@@ -77,7 +77,6 @@ class _NoObjects:
 
 def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_cameras: bool) -> Rig:
     from democollect.sim.workcell import Workcell  # lazy: pybullet
-    from democollect.sim.tracker import SimObjectTracker
 
     cell = Workcell(recipe, seed=seed)
     cameras = None
@@ -87,13 +86,21 @@ def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_camera
 
         cameras = SimCameraProcess(recipe, lambda: workcell_snapshot(cell), lockstep=lockstep_cameras)
         hooks.insert(0, cameras.close)
+    return sim_rig(cell, cameras=cameras, close_hooks=hooks)
+
+
+def sim_rig(cell, *, backend: RobotBackend | None = None, cameras: CameraSource | None = None,
+            close_hooks: list[Callable[[], None]] | None = None) -> Rig:
+    """The rig of a pybullet workcell: its robot (or `backend` standing in for it), ground truth, success."""
+    from democollect.sim.tracker import SimObjectTracker
+
     return Rig(
-        recipe=recipe,
-        backend=cell.robot,
+        recipe=cell.recipe,
+        backend=backend if backend is not None else cell.robot,
         tracker=SimObjectTracker(cell, include_targets=True),  # targets are shown (and recorded) as static objects
         cameras=cameras,
         reset_scene=lambda s: cell.reset(seed=s),
         success=cell.is_success,
         success_details=cell.success_details,
-        close_hooks=hooks,
+        close_hooks=close_hooks if close_hooks is not None else [],
     )

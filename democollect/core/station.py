@@ -1,9 +1,10 @@
 """The station core: headset goals -> safety -> robot -> tracker -> scene back to the headset.
 
 One loop for every configuration: live teleop and recording (wall clock, UDP), sim runs
-and scripted recordings (sim clock, in-process link), replay-free benchmarks. It knows
-neither the clock nor the wire: it takes a `Clock` and a `Transport`. Each `step`
-waits (on the clock) for input until the next tick is due, then:
+and scripted recordings (sim clock, in-process link), replays (sim clock, no headset, the
+recorded commands as the command source) and benchmarks. It knows neither the clock nor
+the wire: it takes a `Clock` and a `Transport`. Each `step` waits (on the clock) for
+input until the next tick is due, then:
 
 1. every new headset frame goes through the safety filter, in order; button presses are
    counted; the resulting command goes to the arm and gripper at once;
@@ -23,6 +24,7 @@ from dataclasses import replace
 
 from democollect.clutch import Clutch
 from democollect.core.clock import Clock, WallClock
+from democollect.core.command_source import CommandSource
 from democollect.core.descriptors import object_descriptors
 from democollect.core.loop_stats import LoopStats
 from democollect.core.tap import RecordingStart, RecordingTap, RobotSample
@@ -59,12 +61,12 @@ APPLIED_OUTCOMES = frozenset({Outcome.ACCEPTED, Outcome.REENGAGED, Outcome.LIMIT
 class StationCore:
     """The station side of the rig: owns the loop, not the episode lifecycle."""
 
-    def __init__(self, rig: Rig, transport: Transport, clock: Clock | None = None, safety: SafetyFilter | None = None) -> None:
+    def __init__(self, rig: Rig, transport: Transport, clock: Clock | None = None, safety: CommandSource | None = None) -> None:
         self.rig = rig
         self.recipe = rig.recipe
         self.transport = transport
         self.clock = clock or WallClock()
-        self.safety = safety or SafetyFilter(rig.recipe.workspace, rig.recipe.safety, rig.recipe.robot.gripper_max_width)
+        self.safety: CommandSource = safety or SafetyFilter(rig.recipe.workspace, rig.recipe.safety, rig.recipe.robot.gripper_max_width)
         self.stats = LoopStats()
         self.sync = SceneSync(object_descriptors(rig.recipe))
         self.clutch = Clutch()
@@ -190,7 +192,7 @@ class StationCore:
             self._send_update(now)
         if now >= self._next_control:
             self._control_tick(now)
-        if now - self._last_update_sent >= self._scene_dt:
+        if now >= self._last_update_sent + self._scene_dt:  # the very sum `wake` was: a sim clock lands on it exactly
             self._send_update(now)
 
     def _handle_frames(self, frames: list[HeadsetFrame], now: float) -> None:
@@ -231,7 +233,10 @@ class StationCore:
             self._tap.decision(d, t_ns)
 
     def _apply_command(self, t_ns: int, seq: int) -> None:
-        pose, width = self.safety.command
+        command = self.safety.command
+        if command is None:  # a replay before its first recorded command
+            return
+        pose, width = command
         if self._sent_command is not None and self._sent_command[0] is pose and self._sent_command[1] == width:
             return
         backend = self.rig.backend
@@ -283,6 +288,8 @@ class StationCore:
             dt -= piece
             if self.transport.wait_readable(0.0):
                 self._serve_pending()
+            else:  # a command source may change with robot time (a replay's recorded commands)
+                self._apply_command(self.clock.time_ns(), -1)
         stats.advance_cpu_s += time.process_time() - cpu
 
     def _serve_pending(self) -> None:

@@ -11,6 +11,7 @@ from typing import Protocol
 
 from democollect.link.datagrams import Address
 from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.stats import LinkStats
 
 
 class Transport(Protocol):
@@ -39,3 +40,35 @@ class Transport(Protocol):
 
     def close(self) -> None:
         """Release it."""
+
+
+class NoHeadset:
+    """A transport with no headset on it: a replay, or a station run headless. Never readable."""
+
+    def __init__(self) -> None:
+        self.stats = LinkStats()
+
+    @property
+    def peer(self) -> Address | None:
+        """Always None."""
+        return None
+
+    @property
+    def last_receive_time(self) -> float | None:
+        """Always None."""
+        return None
+
+    def poll(self) -> list[HeadsetFrame]:
+        """Nothing, ever."""
+        return []
+
+    def send(self, msg: StationUpdate) -> int:
+        """Nowhere to send: 0 bytes."""
+        return 0
+
+    def wait_readable(self, timeout_s: float) -> bool:
+        """Never input (the clock does the waiting)."""
+        return False
+
+    def close(self) -> None:
+        """Nothing to release."""

@@ -21,8 +21,8 @@ width) and the objects' first recorded poses, and commands go by their log times
 - "log" (hardware recordings): the arm moved in real time, so a command takes effect at
   its own log time.
 
-"auto" picks "steps" when the recording has what it needs, else "ticks" for the sim_panda
-backend and "log" for any other.
+"auto" picks "steps" when the recording has what it needs, else "ticks" for a simulated
+backend (robots/registry.py says which are) and "log" for any other.
 """
 
 from __future__ import annotations
@@ -41,6 +41,7 @@ from democollect.episodes.reader import NotRecordingError, UnfinishedRecordingEr
 from democollect.geometry import Pose
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
 from democollect.replay.plan import Command, ReplayError, ReplayPlan, exact_pose_from_dict, pose_from_dict
+from democollect.robots.registry import UnknownBackend, backend_entry
 from democollect.robots.sim_panda import SNAPSHOT_FORMAT
 
 TIMINGS = ("auto", "steps", "ticks", "log")
@@ -186,6 +187,14 @@ def _steps_ready(snapshot: tuple[int, bytes] | None, states: list, commands: lis
     return None
 
 
+def _simulated(backend: str) -> bool:
+    """The recording's backend is a simulation (an unknown backend name: taken as hardware)."""
+    try:
+        return backend_entry(backend).simulated
+    except UnknownBackend:
+        return False
+
+
 def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
     """Read a recording and build its replay plan; ReplayError if it cannot be replayed."""
     path = Path(path)
@@ -209,8 +218,7 @@ def plan_from_mcap(path: str | Path, timing: str = "auto") -> ReplayPlan:
     snapshot = _parse_snapshot(episode.topic(SIM_SNAPSHOT), dropped)
     not_steps = _steps_ready(snapshot, states, commands)
     if timing == "auto":
-        backend = episode.metadata.get("backend") or recipe.robot.backend
-        timing = "steps" if not_steps is None else "ticks" if backend == "sim_panda" else "log"
+        timing = "steps" if not_steps is None else "ticks" if _simulated(episode.metadata.get("backend") or recipe.robot.backend) else "log"
     elif timing == "steps" and not_steps is not None:
         raise ReplayError(f"{path}: cannot replay by physics steps: {not_steps}")
     object_keys = set(recipe.object_keys)

@@ -1,17 +1,19 @@
-"""Run a replay plan in the sim workcell and measure how closely the sim follows the recording.
+"""Run a replay plan on the station core in the sim, and measure how closely the sim follows the recording.
 
-The scene is the plan's recipe. With a snapshot (timing "steps") the sim is put into the
-snapshot's state and stepped one physics step at a time: each command is re-issued when
-the step count reaches its step, each recorded state is compared at its own step, and
-each object's final pose is taken at the step of its last recorded pose — the recorded
-physics again, exactly. Otherwise objects and targets go to their recorded start poses,
-the arm's joints and the gripper are set to the first recorded state (set directly, at
-rest, before the clock starts), and the clock runs: the physics advances (robot.advance,
-whole physics steps) from one event to the next — a command to re-issue, a recorded
-robot state to compare with, a video frame to render — and at each recorded state time
-the sim's end-effector is compared with the recorded one. `speed` paces the wall clock
-only (1.0 real time, 2.0 twice as fast, 0 as fast as possible); the results do not
-depend on it.
+A replay is a configuration of `core.station.StationCore`, like live teleop and `sim`: a
+SimClock, no headset (`core.transport.NoHeadset`) and, in place of the safety filter, the
+recording's own commands (replay/recorded_commands.py), which the core applies between
+physics steps, each from the physics step it took effect at. The sim backend is wrapped
+in a `ReplayProbe`, which before each physics step takes what the replay measures at that
+step: the end-effector against each recorded state, the objects' final poses, the video
+frames.
+
+With a snapshot (timing "steps") the sim is put into the snapshot's state and the steps
+are the recorded ones: the recorded physics again, exactly. Otherwise objects and targets
+go to their recorded start poses, the arm's joints and the gripper to the first recorded
+state (set directly, at rest), and command and state times become physics steps from that
+start. `speed` paces the wall clock only (1.0 real time, 2.0 twice as fast, 0 as fast as
+possible); the results do not depend on it.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import numpy as np
 from democollect.geometry import Pose
 from democollect.recipes import CameraSpec
 from democollect.replay.plan import ReplayError, ReplayPlan
+from democollect.replay.probe import ReplayProbe, StepSchedule
 from democollect.tasks import half_height
 from democollect.video import Mp4Writer, VideoError
 
@@ -154,8 +157,7 @@ def run_plan(
         plan.targets = cell.target_poses()  # recorded ones, plus the layout's for any not recorded
         if video is not None:
             writer = Mp4Writer(video, fps=video_fps, width=spec.width, height=spec.height)
-        run = _run_steps if plan.snapshot is not None else _run
-        errors, grip_errors, n_commands, final = run(cell, plan, pacer, writer, spec, video_fps)
+        errors, grip_errors, n_commands, final = _run_on_core(cell, plan, pacer, writer, spec, video_fps)
         frames = writer.close().frames if writer is not None else 0
         writer = None
         results = cell.task.evaluate(cell.poses())
@@ -192,95 +194,50 @@ def run_plan(
     )
 
 
-def _run(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSpec | None,
-         video_fps: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Pose]]:
-    """The clock loop; returns per-state ee errors (m), gripper errors (m), commands issued, final object poses."""
-    robot = cell.robot
-    arm, grip = robot.arm, robot.gripper
-    cmds = plan.commands
-    ref_t, n_ref = plan.ref_t, plan.ref_t.size
-    errors = np.zeros(n_ref)
-    grip_errors = np.zeros(n_ref)
-    ci = ri = 0
-    n_frames = int(np.floor(plan.duration_s * video_fps + 1e-9)) + 1 if writer is not None else 0
-    fi = 0
-    t = 0.0
-    issued = 0
-    end = plan.duration_s
-    while True:
-        # everything due at t: commands first (they drive the physics after t), then the checks
-        while ci < len(cmds) and cmds[ci].t <= t + 1e-12:
-            arm.go_to_pose(cmds[ci].pose)
-            grip.goto_gripper(cmds[ci].gripper_width)
-            ci += 1
-            issued += 1
-        while ri < n_ref and ref_t[ri] <= t + 1e-9:
-            errors[ri] = float(np.linalg.norm(arm.get_pose().position - plan.ref_ee[ri]))
-            grip_errors[ri] = grip.get_gripper_width() - plan.ref_gripper[ri]
-            ri += 1
-        while fi < n_frames and fi / video_fps <= t + 1e-9:
-            writer.write(cell.render(spec))
-            fi += 1
-        if t >= end - 1e-12 and ri >= n_ref and fi >= n_frames:
-            break
-        nxt = min(
-            cmds[ci].t if ci < len(cmds) else np.inf,
-            ref_t[ri] if ri < n_ref else np.inf,
-            fi / video_fps if fi < n_frames else np.inf,
-            end if t < end - 1e-12 else np.inf,
-        )
-        if not np.isfinite(nxt):
-            break
-        robot.advance(max(0.0, nxt - t))
-        t = nxt
-        pacer.wait(t)
-    return errors, grip_errors, issued, cell.object_poses()
+def _schedule(plan: ReplayPlan, physics_dt: float, start_step: int, video_fps: float, video: bool) -> StepSchedule:
+    """The plan's commands, states and final poses as physics steps."""
+    def steps(t: np.ndarray) -> np.ndarray:  # sim seconds from the start -> physics step
+        return start_step + np.floor(np.asarray(t, dtype=float) / physics_dt + 1e-9).astype(np.int64)
+
+    if plan.snapshot is not None:  # the recorded steps themselves
+        ref_steps = np.asarray(plan.ref_steps, dtype=np.int64)
+        cmd_steps = [int(c.step) for c in plan.commands]
+        final_steps = dict(plan.final_object_steps)
+        origin = int(ref_steps[0])
+        end = int(ref_steps[-1])
+    else:  # times from the start, whole physics steps
+        ref_steps = steps(plan.ref_t)
+        cmd_steps = [int(k) for k in steps(np.array([max(c.t, 0.0) for c in plan.commands]))]
+        final_steps = {}
+        origin = start_step
+        end = int(steps(np.array([plan.duration_s]))[0])
+    for key in plan.final_objects:
+        final_steps.setdefault(key, end)
+    n_frames = int(np.floor(plan.duration_s * video_fps + 1e-9)) + 1 if video else 0
+    return StepSchedule(cmd_steps=cmd_steps, ref_steps=ref_steps, final_steps=final_steps, origin=origin, end=end,
+                        n_frames=n_frames, video_fps=video_fps)
 
 
-def _run_steps(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSpec | None,
-               video_fps: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Pose]]:
-    """The physics-step loop of timing "steps"; returns what `_run` returns.
+def _run_on_core(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSpec | None,
+                 video_fps: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Pose]]:
+    """Drive the station core until the probe has seen the plan's last step.
 
-    At each step count: the commands of that step first, in recorded order (they drive
-    the physics from the next step on), then the recorded states of that step, the final
-    object poses due, the video frames due (frame k shows sim time k / fps after the
-    first recorded state); then one physics step.
+    Returns per-state ee errors (m), gripper errors (m), commands issued, final object poses.
     """
+    from democollect.core.clock import SimClock
+    from democollect.core.station import StationCore
+    from democollect.core.transport import NoHeadset
+    from democollect.replay.recorded_commands import RecordedCommands
+    from democollect.rig import sim_rig
+
     robot = cell.robot
-    arm, grip = robot.arm, robot.gripper
-    cmds = plan.commands
-    ref_steps, n_ref = plan.ref_steps, plan.ref_steps.size
-    first, end = int(ref_steps[0]), int(ref_steps[-1])
-    dt = robot.physics_dt
-    errors = np.zeros(n_ref)
-    grip_errors = np.zeros(n_ref)
-    final_due = sorted(plan.final_object_steps.items(), key=lambda kv: kv[1])
-    final: dict[str, Pose] = {}
-    n_frames = int(np.floor(plan.duration_s * video_fps + 1e-9)) + 1 if writer is not None else 0
-    ci = ri = fi = oi = issued = 0
-    k = robot.sim_step
-    while True:
-        while ci < len(cmds) and cmds[ci].step <= k:
-            arm.go_to_pose(cmds[ci].pose)
-            grip.goto_gripper(cmds[ci].gripper_width)
-            ci += 1
-            issued += 1
-        while ri < n_ref and ref_steps[ri] <= k:
-            errors[ri] = float(np.linalg.norm(arm.get_pose().position - plan.ref_ee[ri]))
-            grip_errors[ri] = grip.get_gripper_width() - plan.ref_gripper[ri]
-            ri += 1
-        if oi < len(final_due) and final_due[oi][1] <= k:
-            poses = cell.object_poses()
-            while oi < len(final_due) and final_due[oi][1] <= k:
-                final[final_due[oi][0]] = poses[final_due[oi][0]]
-                oi += 1
-        t = (k - first) * dt
-        while fi < n_frames and fi / video_fps <= t + 1e-9:
-            writer.write(cell.render(spec))
-            fi += 1
-        if k >= end and ri >= n_ref and fi >= n_frames:
-            break
-        robot.step()
-        k += 1
-        pacer.wait((k - first) * dt)
-    return errors, grip_errors, issued, final
+    schedule = _schedule(plan, robot.physics_dt, robot.sim_step, video_fps, writer is not None)
+    probe = ReplayProbe(robot, plan, schedule, frame=(lambda: cell.render(spec)) if writer is not None else None,
+                        write_frame=writer.write if writer is not None else None, on_step=pacer.wait,
+                        object_poses=cell.object_poses)
+    commands = RecordedCommands(schedule.cmd_steps, [(c.pose, c.gripper_width) for c in plan.commands],
+                                current_step=lambda: robot.sim_step)
+    core = StationCore(sim_rig(cell, backend=probe), NoHeadset(), SimClock(), safety=commands)
+    while not probe.done:
+        core.step()
+    return probe.errors, probe.grip_errors, commands.issued, probe.final
