@@ -29,12 +29,16 @@ class _Cli(click.Group):
 
     An error meant for the user (see errors.user_message) is printed as `error: MESSAGE`
     on stderr with exit status 1; click's usage errors keep their status 2; anything
-    else is a bug and keeps its traceback.
+    else is a bug and keeps its traceback. Ctrl-C ends any command with status 130, as a
+    shell expects, and no traceback.
     """
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
             return super().invoke(ctx)
+        except KeyboardInterrupt:
+            click.echo("interrupted", err=True)
+            ctx.exit(130)
         except (DemocollectError, OSError) as err:
             message = user_message(err)
             if message is None:
@@ -167,12 +171,18 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
 
-    view = StatusView(enabled=not as_json, interactive=headset == "udp")
+    view = StatusView(enabled=not as_json, interactive=True)  # keys in every mode, the sim headset's too
+    say = _listening(host)
+
+    def on_listening(address: tuple[str, int]) -> None:
+        say(address)
+        view.listening([f"UDP {host}:{address[1]}"])  # the panel's one place for the addresses
+
     with view:
         summary = run_record(
             recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
             host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit, reset_time_s=reset_time,
-            on_event=view.event, on_status=view.update, on_manager=view.attach, on_listening=_listening(host),
+            on_event=view.event, on_status=view.update, on_manager=view.attach, on_listening=on_listening,
         )
     result = {
         "episodes": [
@@ -181,6 +191,7 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
         ],
         "kept": len(summary.kept),
         "error": summary.error,
+        "interrupted": summary.interrupted,
     }
     if as_json:
         _echo_json(result)
@@ -189,8 +200,14 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
             click.echo(f"episode {e['index']}: {e['label']:<9} {e['duration_s']:6.1f} s  {e['path'] or ''}")
         if not result["episodes"]:
             click.echo("no episodes recorded")
+        empty = sum(1 for e in summary.episodes if e.label == "empty")
+        if empty:
+            click.echo(f"{empty} episode(s) labelled empty: no headset goal reached the robot (not counted, not exported)")
     if summary.error:
         raise DemocollectError(summary.error)
+    if summary.interrupted:
+        click.echo("interrupted (Ctrl-C): every episode recorded so far is kept", err=True)
+        click.get_current_context().exit(130)
 
 
 @main.command("headset")
@@ -270,7 +287,8 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
     if as_json:
         _echo_json(data)
     else:
-        _table(f"recovered {path}", [(k, v) for k, v in data.items()])
+        for line in summary.lines():
+            click.echo(line)
 
 
 @main.command("export")
@@ -279,7 +297,8 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
               help="a recordings directory or MCAP files (repeatable)")
 @click.option("--out", "out", required=True, type=click.Path(path_type=Path), help="dataset directory")
 @click.option("--repo-id", default=None, help="dataset repo id (default democollect/<name of OUT>)")
-@click.option("--fps", default=None, type=float, help="frame rate (default the recipe's record_fps)")
+@click.option("--fps", default=None, type=click.IntRange(min=1),
+              help="frame rate, a whole number as LeRobot datasets have (default the recipe's record_fps)")
 @click.option("--only", type=click.Choice(["success", "all"]), default="success", show_default=True)
 @click.option("--keep-gappy", is_flag=True, help="keep episodes whose streams have gaps beyond the tolerance")
 @click.option("--overwrite", is_flag=True)
@@ -309,9 +328,18 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
     _table(f"exported to {out}", [
         ("episodes in", data["episodes_in"]), ("episodes out", data["episodes"]), ("skipped", data["skipped"]),
         ("frames", data["frames"]), ("size on disk", f"{data['size_bytes'] / 1e6:.1f} MB"), ("time", f"{data['seconds']:.1f} s"),
+        ("repo id", data["repo_id"]), ("root", str(Path(out).resolve())),
     ])
     for s in data["skipped_reasons"]:
         click.echo(f"  skipped {s['path']}: {s['reason']}")
+    click.echo("load it with:")
+    click.echo(f"  {_load_snippet(data['repo_id'], Path(out))}")
+
+
+def _load_snippet(repo_id: str, root: Path) -> str:
+    """One line of Python that opens the dataset with LeRobot."""
+    return (f"from lerobot.datasets.lerobot_dataset import LeRobotDataset; "
+            f"ds = LeRobotDataset({repo_id!r}, root={str(root.resolve())!r})")
 
 
 @main.command("replay")

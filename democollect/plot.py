@@ -73,6 +73,7 @@ class EpisodeSeries:
     wall_hits: list[float] = field(default_factory=list)  # times
     link_gaps: list[tuple[float, float]] = field(default_factory=list)  # (from, to)
     pauses: list[tuple[float, float]] = field(default_factory=list)
+    colors: dict[str, tuple[float, float, float]] = field(default_factory=dict)  # key -> the recipe's RGB
 
 
 def _series(rows: list[tuple[float, list[float]]], d: int) -> Series:
@@ -193,8 +194,15 @@ def episode_series(episode: Episode) -> EpisodeSeries:
     return EpisodeSeries(
         title=title, duration_s=end, ee=ee, gripper=gripper, goal=goal, goal_gripper=goal_gripper,
         command=command, command_gripper=command_gripper, objects=objects, targets=targets,
-        wall_hits=wall_hits, link_gaps=_merge(gaps), pauses=_merge(pauses),
+        wall_hits=wall_hits, link_gaps=_merge(gaps), pauses=_merge(pauses), colors=_recipe_colors(recipe),
     )
+
+
+def _recipe_colors(recipe) -> dict[str, tuple[float, float, float]]:  # noqa: ANN001 - a Recipe or None
+    """Each object's and target's own colour, as the sim and the headset draw it (alpha left out)."""
+    if recipe is None:
+        return {}
+    return {spec.key: tuple(float(c) for c in spec.color[:3]) for spec in [*recipe.objects, *recipe.targets]}
 
 
 def _marks(ax, s: EpisodeSeries) -> None:
@@ -246,11 +254,15 @@ def render_figure(s: EpisodeSeries):
     ax_grip.set_ylabel("gripper width (mm)")
     ax_grip.legend(**LEGEND)
 
-    colors = [f"C{i}" for i in range(10)]
+    cycle = [f"C{i}" for i in range(10)]  # for a key the recipe has no colour for
+
+    def color(i: int, key: str):
+        return s.colors.get(key, cycle[i % 10])
+
     for i, (key, series) in enumerate(s.objects.items()):
-        ax_obj.plot(series.t, series.v[:, 0] * 1000, color=colors[i % 10], lw=1.4, label=key)
+        ax_obj.plot(series.t, series.v[:, 0] * 1000, color=color(i, key), lw=1.4, label=key)
     for i, (key, z) in enumerate(s.targets.items()):
-        ax_obj.axhline(z * 1000, color=colors[(len(s.objects) + i) % 10], lw=0.8, ls=":", label=f"{key} (target)")
+        ax_obj.axhline(z * 1000, color=color(len(s.objects) + i, key), lw=0.8, ls=":", label=f"{key} (target)")
     ax_obj.set_ylabel("object height (mm)")
     ax_obj.set_xlabel("time since the episode start (s)")
     if s.objects or s.targets:

@@ -13,7 +13,7 @@ from democollect.link.messages import pose_to_dict
 from democollect.episodes.reader import read_episode
 from democollect.episodes.recorder import Recorder
 from democollect.geometry import Pose
-from democollect.plot import PlotError, episode_series, plot_episode
+from democollect.plot import PlotError, episode_series, plot_episode, render_figure
 from democollect.recipes import load_recipe
 
 T0 = 1_700_000_000_000_000_000
@@ -118,3 +118,17 @@ def test_unreadable_files_are_plot_errors(tmp_path):
     with pytest.raises(PlotError, match="nothing to plot"):
         plot_episode(empty, tmp_path / "y.png")
     assert not (tmp_path / "x.png").exists() and not (tmp_path / "y.png").exists()
+
+
+def test_objects_are_drawn_in_their_recipe_colours(sim_episode):
+    recipe = load_recipe("stack_blocks")
+    s = episode_series(read_episode(sim_episode))
+    for spec in [*recipe.objects, *recipe.targets]:
+        assert s.colors[spec.key] == pytest.approx(tuple(spec.color[:3]))
+    fig = render_figure(s)
+    ax_obj = fig.axes[2]
+    drawn = {line.get_label(): line.get_color() for line in ax_obj.get_lines()}
+    from matplotlib.colors import to_rgb
+
+    assert to_rgb(drawn["block_1"]) == pytest.approx((0.85, 0.1, 0.1))  # the red block in red
+    assert to_rgb(drawn["block_2"]) == pytest.approx((0.1, 0.2, 0.85))  # the blue one in blue

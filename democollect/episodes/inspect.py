@@ -238,7 +238,7 @@ def inspect_dir(path: str | Path) -> dict[str, Any]:
     labels: Counter[str] = Counter({"success": 0, "failure": 0, "unlabelled": 0})
     tasks: defaultdict[str, int] = defaultdict(int)
     for r in rows:
-        labels[r["label"] if r["label"] in ("success", "failure") else "unlabelled"] += 1
+        labels[r["label"] if r["label"] in ("success", "failure", "empty") else "unlabelled"] += 1
         tasks[r["task"] or "(unknown)"] += 1
     unreadable = sum(1 for r in rows if r["message"] and r["message"].startswith("cannot read"))
     totals = {

@@ -163,6 +163,33 @@ class RecoverSummary:
     stop_reason: str | None = None
     metadata: dict[str, str] = field(default_factory=dict)  # merged democollect.episode metadata
 
+    def lines(self) -> list[str]:
+        """A short account for people: what was kept, from when to when, what was lost."""
+        meta = self.metadata
+        what = " ".join(x for x in (meta.get("task") and f"task {meta['task']}",
+                                    meta.get("label") and f"label {meta['label']}") if x)
+        out = [f"recovered {self.source} -> {self.output}" + (f" ({what})" if what else "")]
+        if self.first_log_time_ns is not None and self.last_log_time_ns is not None:
+            span = (self.last_log_time_ns - self.first_log_time_ns) / 1e9
+            out.append(f"  kept     {self.messages} messages on {len(self.topics)} topics, "
+                       f"{_utc(self.first_log_time_ns)} to {_utc(self.last_log_time_ns)} UTC ({span:.1f} s)")
+        else:
+            out.append(f"  kept     {self.messages} messages (none with a time)")
+        if self.source_complete:
+            out.append("  lost     nothing: the source was complete")
+        else:
+            out.append(f"  lost     {self.bytes_dropped} bytes after the last intact record "
+                       f"({self.stop_reason or 'the file ends there'})")
+        if self.topics:
+            busiest = sorted(self.topics.items(), key=lambda kv: -kv[1])
+            out.append("  topics   " + ", ".join(f"{t} {n}" for t, n in busiest[:6])
+                       + (f", and {len(busiest) - 6} more" if len(busiest) > 6 else ""))
+        return out
+
+
+def _utc(t_ns: int) -> str:
+    return time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(t_ns / 1e9)) + f".{t_ns // 1_000_000 % 1000:03d}"
+
 
 def recover(src: str | Path, dst: str | Path | None = None, overwrite: bool = False) -> RecoverSummary:
     """Write a complete MCAP holding every intact record of `src` (default dst: <src>.recovered.mcap).
@@ -175,7 +202,7 @@ def recover(src: str | Path, dst: str | Path | None = None, overwrite: bool = Fa
     if dst.resolve() == src.resolve():
         raise ValueError(f"recover would overwrite its source {src}; choose another output path")
     if dst.exists() and not overwrite:
-        raise FileExistsError(f"{dst} exists; remove it or pass overwrite")
+        raise FileExistsError(f"{dst} exists; remove it or pass --overwrite")
     salvage = Salvage(src)
     tmp = dst.with_name(dst.name + ".partial")
     topics: Counter[str] = Counter()

@@ -332,7 +332,7 @@ def episode_frames(
         stop = min(stop, episode.stop_time_ns)
     grid = frame_times(start, stop, fps)
     if grid.size == 0:
-        raise EpisodeSkip("no time span where robot state, commands, objects and cameras all have data")
+        raise EpisodeSkip("too short: no time span where robot state, commands, objects and cameras all have data")
 
     stale: dict[str, np.ndarray] = {}
 
@@ -413,6 +413,9 @@ def _object_columns(
 
 def _missing(topic: str, episode: Episode, dropped: Counter) -> str:
     n = len(episode.topic(topic))
+    if n == 0 and topic == ROBOT_COMMAND:
+        return (f"no {topic} messages in the recording: no headset goal reached the robot "
+                "(the headset was not connected, or not tracking)")
     if n == 0:
         return f"no {topic} messages in the recording"
     return f"none of the {n} {topic} messages could be used ({dropped[topic]} malformed)"

@@ -405,6 +405,9 @@ def _export_one(
     with _unreadable_is_skipped():
         metadata = read_metadata(path)
         label = _label_of(path, metadata)
+    if label == "empty":
+        raise _Skip("label is empty: no headset goal reached the robot during the episode "
+                    "(the headset was not connected, or not tracking); it holds no demonstration")
     if only == "success" and label != "success":
         raise _Skip(f"label is {label or 'missing'} (only success episodes are exported; use --only all)")
     recipe = _recipe_of(path, metadata)
@@ -424,7 +427,8 @@ def _export_one(
         stale = frames.gappy_frames
         if stale and not keep_gappy:
             detail = ", ".join(f"{k} {v}" for k, v in frames.stale_counts().items())
-            raise _Skip(f"{stale} of {frames.n_frames} frames have stale inputs ({detail}); use --keep-gappy to keep it")
+            raise _Skip(f"gaps: {stale} of {frames.n_frames} frames have stale inputs ({detail}), a stream stopped "
+                        "for longer than the tolerance (a stalled link or machine); use --keep-gappy to keep it")
         if dataset.ds is None:
             dataset.open(layout)
         index = dataset.episodes

@@ -1,6 +1,11 @@
 """The episode manager: lifecycle, controls and labels around the teleop loop.
 
-    waiting -> recording -> labelled (success | failure) or discarded -> resetting -> next
+    waiting -> recording -> labelled (success | failure | empty) or discarded -> resetting -> next
+
+An episode starts only while a headset is live, and one in which no goal reached the
+robot is labelled `empty` whatever was pressed (its file is kept, it does not count).
+Episode numbers continue from the files already in the task folder; a discarded episode's
+number, seed and layout are taken again by the re-recording, which starts by itself.
 
 Controls come from the terminal (`submit`, any thread) and from the headset's buttons
 (press counters in the link). In sim the recipe's success condition labels an episode
@@ -26,6 +31,7 @@ from democollect.errors import DemocollectError
 from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus, LinkState
 from democollect.core.station import StationCore
 from democollect.episodes.mcap_tap import McapTap
+from democollect.session.numbering import ControlRate, episode_path, next_episode_number
 
 COMMANDS = ("start_stop", "success", "failure", "discard", "pause", "quit")
 
@@ -36,6 +42,7 @@ class Label(StrEnum):
     SUCCESS = "success"
     FAILURE = "failure"
     DISCARDED = "discarded"  # deleted; it does not count
+    EMPTY = "empty"  # no headset goal was applied: kept on disk, it does not count
     ERROR = "error"  # the recording failed
 
     @property
@@ -74,6 +81,7 @@ class EpisodeResult:
     reason: str
     recording: RecordingSummary | None = None
     success_details: list[str] = field(default_factory=list)  # the recipe's conditions at the end (sim)
+    seed: int = 0  # the layout seed of the episode (config.seed + index - 1)
 
 
 @dataclass
@@ -83,6 +91,7 @@ class SessionSummary:
     episodes: list[EpisodeResult] = field(default_factory=list)
     error: str | None = None
     quit: bool = False
+    interrupted: bool = False  # ended by Ctrl-C (the command exits 130)
 
     @property
     def kept(self) -> list[EpisodeResult]:
@@ -119,13 +128,18 @@ class EpisodeManager:
         self.commands: queue.SimpleQueue[str] = queue.SimpleQueue()
         self.summary = SessionSummary()
         self.state = EpisodeState.IDLE
-        self.index = 0  # 1-based index of the current / last episode
+        self.index = 0  # number of the current / last episode (its file's number)
+        self.task_dir = Path(config.out_dir) / self.recipe.name
+        # numbers continue after the files already there: a second session never reuses one
+        self.next_index = next_episode_number(self.task_dir) if config.record else 1
+        self._rerecord = False  # the last episode was discarded: start its re-recording by itself
+        self._goals_at_start = 0
+        self.control_rate = ControlRate()
         self._recorder: Recorder | None = None
         self._path: Path | None = None
         self._started = 0.0
         self._label: str | None = None
         self._awaiting_label = False
-        self.task_dir = Path(config.out_dir) / self.recipe.name
 
     # --- controls ------------------------------------------------------------------------
 
@@ -146,15 +160,35 @@ class EpisodeManager:
             "episode": self.index,
             "episodes": self.config.episodes,
             "elapsed_s": self.elapsed_s,
-            "loop_hz": st.stats.rate_hz(),
-            "link": st.link_state.name.lower(),
+            "loop_hz": self.control_rate.rate_hz(),
+            "link": "waiting for a headset" if st.link_state == LinkState.UNKNOWN else st.link_state.name.lower(),
             "peer": "{}:{}".format(*st.peer) if st.peer else None,
             "paused": st.paused,
             "wall_hits": st.stats.wall_hits,
             "objects": sum(1 for o in st.objects() if o.visible),
             "goals": st.stats.goals_received,
             "kept": len(self.summary.kept),
+            "empty": sum(1 for e in self.summary.episodes if e.label == Label.EMPTY),
+            "next": self._next_step(),
         }
+
+    def _next_step(self) -> str:
+        """What the operator can do now (the status view's hint)."""
+        live = self.station.link_state == LinkState.LIVE
+        if self.state == EpisodeState.RECORDING:
+            return "recording: s stop, y success, n failure, d discard and re-record"
+        if self._awaiting_label:
+            return f"label episode {self.index}: y success, n failure, d discard and re-record"
+        if self.state == EpisodeState.RESETTING:
+            return "resetting the scene"
+        if self.state == EpisodeState.DONE:
+            return "done"
+        if not live:
+            what = "the headset's link is on hold" if self.station.link_state == LinkState.HOLD else "waiting for a headset"
+            return f"{what}: an episode can start once it sends goals"
+        if self.config.auto_start or self._rerecord:
+            return f"episode {self.next_index} starts by itself"
+        return f"press s to start episode {self.next_index}"
 
     @property
     def elapsed_s(self) -> float:
@@ -170,18 +204,19 @@ class EpisodeManager:
         self._reset_scene(first=True)
         try:
             while not self._done():
-                self.station.step()
+                self._step()
                 self._publish_status()
                 self._handle_controls()
                 if self.state == EpisodeState.RECORDING:
                     self._check_recording()
-                if (self.state == EpisodeState.IDLE and self.config.auto_start
+                if (self.state == EpisodeState.IDLE and (self.config.auto_start or self._rerecord)
                         and self.station.link_state == LinkState.LIVE and not self._done()):
                     self._start()
         except RecordingFailed as err:
             self.summary.error = str(err)
         except KeyboardInterrupt:  # Ctrl-C: quit, keeping what was recorded
             self.summary.quit = True
+            self.summary.interrupted = True
         finally:
             if self.state == EpisodeState.RECORDING:
                 # kept, labelled failure: an episode cut short is no demonstration of success
@@ -190,6 +225,10 @@ class EpisodeManager:
             self._publish_status()
             self.station.step()  # let the headset see DONE
         return self.summary
+
+    def _step(self, deadline: float | None = None) -> None:
+        self.station.step(deadline)
+        self.control_rate.note(self.station.stats.robot_time_s, self.clock.now())
 
     def _done(self) -> bool:
         if self.summary.quit or self.should_stop():
@@ -216,6 +255,10 @@ class EpisodeManager:
             self.station.set_paused(not self.station.paused)
         elif cmd == "start_stop":
             if self.state == EpisodeState.IDLE:
+                if self.station.link_state != LinkState.LIVE:
+                    self.on_event("no episode started: no headset is sending goals yet (an episode without "
+                                  "goals would record nothing); start the headset app, then press s")
+                    return
                 self._start()
             elif self.state == EpisodeState.RECORDING:
                 self._stop("stopped by the operator")
@@ -228,21 +271,23 @@ class EpisodeManager:
                     self._finish(cmd, f"marked {cmd} by the operator")
         elif cmd == "discard":
             if self.state == EpisodeState.RECORDING or self._awaiting_label:
-                self._finish(Label.DISCARDED, "discarded by the operator; it will be re-recorded")
+                self._finish(Label.DISCARDED, f"discarded by the operator; episode {self.index} is recorded again")
 
     # --- transitions ---------------------------------------------------------------------
 
     def _start(self) -> None:
-        self.index = len(self.summary.episodes) + 1
+        self.index = self.next_index
         stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
         self._label = None
+        self._rerecord = False
         self._started = self.clock.now()
+        self._goals_at_start = self.station.stats.goals_applied
         self.state = EpisodeState.RECORDING
         if not self.config.record:
             self._path = None
             self.on_event(f"episode {self.index}: started")
             return
-        self._path = self.task_dir / f"episode_{self.index:04d}_{stamp}.mcap"
+        self._path = episode_path(self.task_dir, self.index, stamp)
         self._recorder = Recorder(self._path, self._start_metadata())
         self._recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", self.index), self.clock.time_ns())
         self.station.begin_recording(McapTap(self._recorder, self.recipe, self.station.rig.cameras))
@@ -264,6 +309,10 @@ class EpisodeManager:
 
     def _finish(self, label: Label | str, reason: str, reset: bool = True) -> None:
         label = Label(label)
+        if label.kept and self.station.stats.goals_applied == self._goals_at_start:
+            # nothing the robot did came from the headset: no demonstration, whatever was pressed
+            reason = f"no headset goal reached the robot (was {label}: {reason})"
+            label = Label.EMPTY
         rec, path = self._recorder, self._path
         self._awaiting_label = False
         self.state = EpisodeState.IDLE
@@ -282,8 +331,16 @@ class EpisodeManager:
             path = None
         details = self.station.rig.success_details
         self.summary.episodes.append(EpisodeResult(self.index, path, label, duration, reason, summary,
-                                                   details() if details is not None else []))
+                                                   details() if details is not None else [],
+                                                   self.config.seed + self.index - 1))
         self.on_event(f"episode {self.index}: {label} after {duration:.1f} s ({reason})")
+        if label == Label.EMPTY:
+            self.on_event(f"episode {self.index} is labelled empty and does not count: "
+                          "check that the headset is connected and tracking")
+        if label == Label.DISCARDED:
+            self._rerecord = True  # the same number, seed and layout, started by itself after the reset
+        else:
+            self.next_index = self.index + 1
         if reset:
             self._reset_scene()
 
@@ -303,16 +360,21 @@ class EpisodeManager:
         self.state = EpisodeState.RESETTING
         st.accept_goals(False)
         self._publish_status()
-        episode_seed = self.config.seed + len(self.summary.episodes)
-        st.rig.reset(episode_seed)
+        st.rig.reset(self._seed())
         st.reset_robot_reference()
         end = self.clock.now() + (0.0 if first else self.reset_time_s)
         while self.clock.now() < end and not self.should_stop():
-            st.step(end)
+            self._step(end)
+            self._publish_status()
         st.accept_goals(True)
         st.reset_robot_reference()
         self.state = EpisodeState.IDLE
         self._publish_status()
+
+    def _seed(self) -> int:
+        """The layout seed of the episode being (or about to be) recorded: one per episode number."""
+        number = self.index if self.state == EpisodeState.RECORDING or self._awaiting_label else self.next_index
+        return self.config.seed + number - 1
 
     def _publish_status(self) -> None:
         """The episode status the headset sees; the status view's snapshot a few times a second."""
@@ -321,7 +383,7 @@ class EpisodeManager:
         self.station.publish_episode(EpisodeStatus(
             state=self.state,
             # the current episode while recording, else the next one (the last one when done)
-            index=len(self.summary.episodes) + (0 if self.state == EpisodeState.DONE else 1),
+            index=self.index if recording or self.state == EpisodeState.DONE else self.next_index,
             count=self.config.episodes or 0,
             elapsed_s=self.elapsed_s,
             label=EpisodeLabel.NONE if recording else _LABELS.get(last, EpisodeLabel.NONE),
@@ -340,7 +402,7 @@ class EpisodeManager:
             "task": self.recipe.name,
             "task_sentence": self.recipe.task,
             "operator": c.operator,
-            "seed": str(c.seed + len(self.summary.episodes)),
+            "seed": str(self._seed()),
             "democollect_version": __version__,
             "backend": self.recipe.robot.backend,
             "headset": c.headset,

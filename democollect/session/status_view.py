@@ -32,6 +32,16 @@ class StatusView:
         self._manager = None
         self._stop = threading.Event()
         self._keys_thread: threading.Thread | None = None
+        self._listening: list[str] = []
+        self._status: dict | None = None
+
+    def listening(self, lines: list[str]) -> None:
+        """Where the station listens (one line per address): the panel's `listening` row.
+
+        The one place the waiting screen says where to point the headset."""
+        self._listening = list(lines)
+        if self._status is not None:
+            self.update(self._status, force=True)
 
     def __enter__(self) -> "StatusView":
         if self.tty:
@@ -43,8 +53,12 @@ class StatusView:
 
     def __exit__(self, *exc: Any) -> None:
         self._stop.set()
+        if self._keys_thread is not None:
+            self._keys_thread.join(timeout=1.0)  # puts the terminal mode back before the last draw
         if self._live is not None:
-            self._live.__exit__(*exc)
+            if self._status is not None:  # the final state, drawn once as the panel that stays
+                self._live.update(_panel(self._status, self.interactive, self._listening), refresh=False)
+            self._live.__exit__(None, None, None)
 
     def attach(self, manager: Any) -> None:
         """Start reading control keys for this manager (terminal only)."""
@@ -63,15 +77,16 @@ class StatusView:
         else:
             print(f"{stamp} {message}", flush=True)
 
-    def update(self, status: dict) -> None:
+    def update(self, status: dict, force: bool = False) -> None:
         """The latest status snapshot (called often; drawn at most ~4 times a second)."""
         if not self.enabled:
             return
+        self._status = status
         now = time.monotonic()
         if self._live is not None:
-            if now - self._last_draw >= 0.25:
+            if force or now - self._last_draw >= 0.25:
                 self._last_draw = now
-                self._live.update(_panel(status, self.interactive), refresh=True)
+                self._live.update(_panel(status, self.interactive, self._listening), refresh=True)
         elif now - self._last_log >= self.log_every_s:
             self._last_log = now
             print(time.strftime("%H:%M:%S") + " " + _line(status), flush=True)
@@ -97,19 +112,24 @@ class StatusView:
 
 
 def _episode_text(s: dict) -> str:
+    return f"{s.get('episode', 0)}"  # the file's number: it continues across sessions
+
+
+def _kept_text(s: dict) -> str:
     n = s.get("episodes")
-    return f"{s.get('episode', 0)} of {n}" if n else f"{s.get('episode', 0)}"
+    kept = f"{s.get('kept', 0)} of {n}" if n else f"{s.get('kept', 0)}"
+    return kept + (f" ({s['empty']} empty, not counted)" if s.get("empty") else "")
 
 
 def _line(s: dict) -> str:
     return (
         f"{s.get('task')} episode {_episode_text(s)} [{s.get('state')}] {s.get('elapsed_s', 0):.1f} s, "
         f"loop {s.get('loop_hz', 0):.0f} Hz, link {s.get('link')}{' (paused)' if s.get('paused') else ''}, "
-        f"wall hits {s.get('wall_hits', 0)}, objects {s.get('objects', 0)}, kept {s.get('kept', 0)}"
+        f"wall hits {s.get('wall_hits', 0)}, objects {s.get('objects', 0)}, kept {_kept_text(s)}"
     )
 
 
-def _panel(s: dict, interactive: bool):
+def _panel(s: dict, interactive: bool, listening: list[str] = ()):
     from rich.markup import escape
     from rich.panel import Panel
     from rich.table import Table
@@ -117,6 +137,8 @@ def _panel(s: dict, interactive: bool):
     t = Table.grid(padding=(0, 2))
     t.add_column(style="bold")
     t.add_column()
+    for i, line in enumerate(listening):
+        t.add_row("listening" if i == 0 else "", escape(line))
     t.add_row("episode", escape(f"{_episode_text(s)}  [{s.get('state')}]"))
     t.add_row("elapsed", f"{s.get('elapsed_s', 0):.1f} s")
     t.add_row("loop rate", f"{s.get('loop_hz', 0):.1f} Hz")
@@ -124,7 +146,8 @@ def _panel(s: dict, interactive: bool):
     t.add_row("link", escape(link))
     t.add_row("wall hits", str(s.get("wall_hits", 0)))
     t.add_row("objects", str(s.get("objects", 0)))
-    t.add_row("kept", str(s.get("kept", 0)))
-    if interactive:
-        t.add_row("keys", escape(KEY_HELP))
+    t.add_row("kept", escape(_kept_text(s)))
+    if s.get("next"):
+        t.add_row("next", escape(str(s["next"])))
+    t.add_row("keys", escape(KEY_HELP if interactive else "(keys need a terminal on stdin)"))
     return Panel(t, title=f"democollect record {s.get('task')}", expand=False)

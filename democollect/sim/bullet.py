@@ -3,7 +3,8 @@
 `pybullet_utils.BulletClient` wraps every call in `functools.partial` (slow in a loop
 run thousands of times a second) and connects with an options string, which makes
 pybullet print `argv[0]=` to stdout; that would corrupt `--json` output. This client
-binds `physicsClientId` once per function name and keeps stdout clean.
+binds `physicsClientId` once per function name and keeps stdout clean. The import's
+"pybullet build time" banner (on stderr, once per process) is silenced too.
 """
 
 from __future__ import annotations
@@ -17,25 +18,26 @@ from typing import Any
 
 
 @contextmanager
-def _quiet_stdout() -> Iterator[None]:
-    """Send C-level writes to fd 1 to /dev/null for the duration (pybullet prints from C)."""
+def _quiet_stdout(fd: int = 1) -> Iterator[None]:
+    """Send C-level writes to `fd` (1: stdout) to /dev/null for the duration (pybullet prints from C)."""
+    stream = sys.stdout if fd == 1 else sys.stderr
     try:
-        sys.stdout.flush()
-        saved = os.dup(1)
-    except (OSError, ValueError):  # no real fd 1 (embedded interpreters): nothing to guard
+        stream.flush()
+        saved = os.dup(fd)
+    except (OSError, ValueError, AttributeError):  # no real fd (embedded interpreters): nothing to guard
         yield
         return
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
-        os.dup2(devnull, 1)
+        os.dup2(devnull, fd)
         yield
     finally:
-        os.dup2(saved, 1)
+        os.dup2(saved, fd)
         os.close(saved)
         os.close(devnull)
 
 
-with _quiet_stdout():
+with _quiet_stdout(1), _quiet_stdout(2):  # an import error still raises, with its message
     import pybullet
     import pybullet_data
 

@@ -12,8 +12,11 @@ they show, so they line up with the recorded robot state.
 from __future__ import annotations
 
 import multiprocessing as mp
+import signal
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Iterator
 
 import numpy as np
 
@@ -34,7 +37,24 @@ class SceneSnapshot:
     poses: dict[str, list[float]]  # key -> [x, y, z, qx, qy, qz, qw], objects and targets
 
 
+@contextmanager
+def _sigint_ignored() -> Iterator[None]:
+    """Ctrl-C is the parent's to handle: a child started inside inherits SIGINT ignored.
+
+    A terminal sends SIGINT to the whole process group; the renderer must not die with a
+    KeyboardInterrupt traceback of its own, it is stopped by the parent's close()."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multiprocessing Connection
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # (also when started from a thread)
     from democollect.recipes import recipe_from_yaml
     from democollect.sim.workcell import Workcell
     from democollect.vision.camera_model import encode_jpeg
@@ -45,7 +65,10 @@ def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multipro
     cell.render(next(iter(specs.values())))  # warm the renderer's caches before saying ready
     conn.send("ready")
     while True:
-        request = conn.recv()
+        try:
+            request = conn.recv()
+        except EOFError:  # the parent is gone
+            break
         if request is None:
             break
         t_ns, names, snap = request
@@ -73,7 +96,8 @@ class SimCameraProcess:
         ctx = mp.get_context("spawn")  # never fork a process holding a pybullet client
         self._conn, child = ctx.Pipe()
         self._proc = ctx.Process(target=_render_worker, args=(recipe.to_yaml(), child), name="sim-cameras", daemon=True)
-        self._proc.start()
+        with _sigint_ignored():
+            self._proc.start()
         child.close()
         # The first episode must not start before the renderer can draw it.
         try:
