@@ -10,7 +10,10 @@ import functools
 import json
 import os
 import sys
-from collections.abc import Callable
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -68,6 +71,35 @@ def _recipe_options(f: Callable[..., Any]) -> Callable[..., Any]:
 
     return click.option("--task", "--recipe", "task", default="stack_blocks", show_default=True,
                         help="task name, or path to a recipe YAML file")(_recipe_dirs_option(wrapper))
+
+
+@contextmanager
+def _working(label: str, seconds: float | None = None, enabled: bool = True) -> Iterator[None]:
+    """A progress bar on stderr (a terminal only) while a long command works: by elapsed time
+    when the command runs for a known time, else a spinner with the time elapsed."""
+    if not enabled or not sys.stderr.isatty():
+        yield
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    bar = Progress(SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+                   console=Console(stderr=True), transient=True)
+    done = threading.Event()
+    with bar:
+        task = bar.add_task(label, total=seconds)
+        if seconds:
+            start = time.monotonic()
+
+            def tick() -> None:
+                while not done.wait(0.2):
+                    bar.update(task, completed=min(time.monotonic() - start, seconds))
+
+            threading.Thread(target=tick, name="progress", daemon=True).start()
+        try:
+            yield
+        finally:
+            done.set()
 
 
 def _table(title: str, rows: list[tuple[str, object]]) -> None:
@@ -165,25 +197,52 @@ def teleop_cmd(recipe, headset, operator, seed, port, host, duration, episodes, 
               type=click.Path(file_okay=False, path_type=Path), help="recordings folder (made if missing)")
 @click.option("--time-limit", default=None, type=float, help="episode time limit (s); default the recipe's")
 @click.option("--reset-time", default=None, type=float, help="pause between episodes (s); default the recipe's")
+@click.option("--dataset", "dataset_dir", default=None, type=click.Path(file_okay=False, path_type=Path),
+              help="also append each kept episode to the LeRobot dataset DIR as it is labelled (created, or resumed)")
+@click.option("--repo-id", default=None, help="with --dataset: its repo id (default democollect/<name of DIR>)")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, as_json) -> None:
+def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, dataset_dir,
+               repo_id, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
 
     view = StatusView(enabled=not as_json, interactive=True)  # keys in every mode, the sim headset's too
     say = _listening(host)
+    appender = None
+    if dataset_dir is not None:
+        from democollect.export.append_process import DatasetAppender
+
+        appender = DatasetAppender(dataset_dir, repo_id)
 
     def on_listening(address: tuple[str, int]) -> None:
         say(address)
         view.listening([f"UDP {host}:{address[1]}"])  # the panel's one place for the addresses
 
+    def on_manager(manager) -> None:  # noqa: ANN001 - an EpisodeManager
+        view.attach(manager)
+        if appender is not None:
+            manager.on_episode = lambda e: appender.submit(e.path) if e.label.kept and e.path else None
+
+    def on_status(status: dict) -> None:
+        view.update(status)
+        for r in appender.poll() if appender is not None else ():
+            view.event(r.line())
+
     with view:
         summary = run_record(
             recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
             host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit, reset_time_s=reset_time,
-            on_event=view.event, on_status=view.update, on_manager=view.attach, on_listening=on_listening,
+            on_event=view.event, on_status=on_status, on_manager=on_manager, on_listening=on_listening,
         )
+    appended = []
+    if appender is not None:
+        if appender.submitted > len(appender.done) and not as_json:
+            click.echo(f"appending to {appender.root} ...", err=True)
+        for r in appender.close():
+            if not as_json:
+                click.echo(r.line())
+        appended = appender.done
     result = {
         "episodes": [
             {"index": e.index, "label": e.label, "path": str(e.path) if e.path else None, "duration_s": round(e.duration_s, 2), "reason": e.reason}
@@ -193,6 +252,9 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
         "error": summary.error,
         "interrupted": summary.interrupted,
     }
+    if appender is not None:
+        result["dataset"] = {"root": str(appender.root), "repo_id": appender.repo_id,
+                             "appended": [vars(r) for r in appended]}
     if as_json:
         _echo_json(result)
     else:
@@ -203,6 +265,10 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
         empty = sum(1 for e in summary.episodes if e.label == "empty")
         if empty:
             click.echo(f"{empty} episode(s) labelled empty: no headset goal reached the robot (not counted, not exported)")
+        if appender is not None:
+            n = sum(1 for r in appended if r.index is not None)
+            click.echo(f"dataset {appender.repo_id} at {appender.root}: {n} episode(s) appended this session")
+            click.echo(f"load it with:\n  {_load_snippet(appender.repo_id, appender.root)}")
     if summary.error:
         raise DemocollectError(summary.error)
     if summary.interrupted:
@@ -355,7 +421,8 @@ def replay_cmd(path, dataset, episode, speed, video, as_json) -> None:
 
     if (path is None) == (dataset is None):
         raise click.UsageError("give an MCAP FILE or --dataset DIR")
-    result = replay_mcap(path, speed=speed, video=video) if path else replay_dataset(dataset, episode, speed=speed, video=video)
+    with _working("replaying" + (f" to {video}" if video else ""), enabled=not as_json):
+        result = replay_mcap(path, speed=speed, video=video) if path else replay_dataset(dataset, episode, speed=speed, video=video)
     if as_json:
         _echo_json(result)
     else:
@@ -422,7 +489,9 @@ def bench_sim_cmd(recipe: Recipe, seconds: float, as_json: bool) -> None:
     """Physics steps per second and real-time factor, headless."""
     from democollect.bench.sim_bench import bench_sim
 
-    _bench_out("bench sim", bench_sim(task=recipe, seconds=seconds), as_json)
+    with _working("bench sim", seconds, enabled=not as_json):
+        result = bench_sim(task=recipe, seconds=seconds)
+    _bench_out("bench sim", result, as_json)
 
 
 @bench.command("latency")
@@ -436,7 +505,8 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     from democollect.bench.latency_bench import bench_latency
 
     try:
-        result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood)
+        with _working("bench latency", duration, enabled=not as_json):
+            result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood)
     except ValueError as err:  # a bad figure given on the command line
         raise DemocollectError(str(err)) from None
     _bench_out("bench latency", result, as_json)
@@ -449,7 +519,9 @@ def bench_record_cmd(seconds: float, as_json: bool) -> None:
     """Recorder throughput, and the loop's rate with recording on versus off."""
     from democollect.bench.record_loop_bench import bench_record
 
-    _bench_out("bench record", bench_record(seconds=seconds), as_json)
+    with _working("bench record", enabled=not as_json):
+        result = bench_record(seconds=seconds)
+    _bench_out("bench record", result, as_json)
 
 
 @bench.command("export")
@@ -459,7 +531,9 @@ def bench_export_cmd(as_json: bool) -> None:
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     from democollect.bench.export_bench import bench_export
 
-    _bench_out("bench export", bench_export(), as_json)
+    with _working("bench export", enabled=not as_json):
+        result = bench_export()
+    _bench_out("bench export", result, as_json)
 
 
 if __name__ == "__main__":

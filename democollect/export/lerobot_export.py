@@ -218,6 +218,32 @@ class _Dataset:
         )
         self.layout = layout
 
+    def resume(self) -> None:
+        """Open the dataset at `root` to append to it, with LeRobot's own resume."""
+        from lerobot.configs import RGBEncoderConfig
+
+        from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+        self.ds = LeRobotDataset.resume(
+            self.repo_id, root=self.root, video_backend="pyav", rgb_encoder=RGBEncoderConfig(vcodec=self.video_codec),
+            streaming_encoding=True, encoder_queue_maxsize=STREAM_QUEUE_FRAMES, encoder_drop_on_full=False,
+        )
+        self.fps = int(self.ds.meta.fps)
+        self.episodes = int(self.ds.meta.total_episodes)
+
+    def ensure(self, layout: ExportLayout) -> None:
+        """Create the dataset for `layout`, or check that a resumed one has its features."""
+        if self.ds is None:
+            self.open(layout)
+            return
+        if self.layout is None:  # resumed: the dataset's own features say what fits
+            have = {k: (v["dtype"], tuple(v["shape"])) for k, v in self.ds.meta.features.items()}
+            for key, f in layout.features().items():
+                if have.get(key) != (f["dtype"], tuple(f["shape"])):
+                    raise EpisodeSkip(f"its streams differ from the dataset's ({layout.describe()}; "
+                                      f"the dataset's {key} is {have.get(key)}); append it to a separate dataset")
+            self.layout = layout
+
     def write(self, frames: EpisodeFrames, task: str) -> None:
         """Add every frame of one episode and save it; on any error the episode buffer is dropped."""
         assert self.ds is not None and self.layout is not None
@@ -429,8 +455,7 @@ def _export_one(
             detail = ", ".join(f"{k} {v}" for k, v in frames.stale_counts().items())
             raise _Skip(f"gaps: {stale} of {frames.n_frames} frames have stale inputs ({detail}), a stream stopped "
                         "for longer than the tolerance (a stalled link or machine); use --keep-gappy to keep it")
-        if dataset.ds is None:
-            dataset.open(layout)
+        dataset.ensure(layout)
         index = dataset.episodes
         record = episode_record(path, metadata, label, recipe, episode, int(frames.times_ns[0]))
         dataset.write(frames, recipe.task or metadata.get("task_sentence", ""))

@@ -135,6 +135,7 @@ class EpisodeManager:
         self._rerecord = False  # the last episode was discarded: start its re-recording by itself
         self._goals_at_start = 0
         self.control_rate = ControlRate()
+        self.on_episode: Callable[[EpisodeResult], None] | None = None  # each finished episode (record --dataset)
         self._recorder: Recorder | None = None
         self._path: Path | None = None
         self._started = 0.0
@@ -334,6 +335,8 @@ class EpisodeManager:
                                                    details() if details is not None else [],
                                                    self.config.seed + self.index - 1))
         self.on_event(f"episode {self.index}: {label} after {duration:.1f} s ({reason})")
+        if self.on_episode is not None:
+            self.on_episode(self.summary.episodes[-1])
         if label == Label.EMPTY:
             self.on_event(f"episode {self.index} is labelled empty and does not count: "
                           "check that the headset is connected and tracking")

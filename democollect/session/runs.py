@@ -171,15 +171,15 @@ def run_sim(
         loop = _loop_figures(station, headset.report().to_dict())
     results = [
         {
-            "episode": i,
-            "seed": seed + i,
+            "episode": e.index,  # the file's number (1, 2, ...), as `record` counts
+            "seed": e.seed,
             "success": e.label == "success",
             "operator_done": e.reason.startswith("stopped by the operator"),
             "duration_s": round(e.duration_s, 3),
             "conditions": e.success_details,
             **({"path": str(e.path)} if e.path is not None else {}),
         }
-        for i, e in enumerate(summary.kept)
+        for e in summary.kept
     ]
     successes = sum(r["success"] for r in results)
     return {
