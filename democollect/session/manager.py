@@ -158,7 +158,9 @@ class EpisodeManager:
         return {
             "task": self.recipe.name,
             "state": self.state.name.lower() + (" (label?)" if self._awaiting_label else ""),
-            "episode": self.index,
+            # the episode being recorded or labelled, else the next one
+            "episode": self.index if self.state == EpisodeState.RECORDING or self._awaiting_label
+            or self.state == EpisodeState.DONE else self.next_index,
             "episodes": self.config.episodes,
             "elapsed_s": self.elapsed_s,
             "loop_hz": self.control_rate.rate_hz(),
