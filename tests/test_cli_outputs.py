@@ -47,3 +47,23 @@ def test_recover_prints_a_short_summary(tmp_path: Path) -> None:
     assert "\\n" not in out and "{" not in out  # no escaped recipe, no dict
     again = _run("recover", str(cut))
     assert again.returncode == 1 and "--overwrite" in again.stderr
+
+
+def test_a_benchmark_shows_a_progress_bar_on_a_terminal(tmp_path: Path) -> None:
+    from tests.pty_session import PtySession
+
+    s = PtySession(["bench", "sim", "--task", "pick_place", "--seconds", "3"], cwd=tmp_path)
+    try:
+        s.expect(r"bench sim .*━")  # the bar, while it measures
+        assert s.wait(timeout=120) == 0
+    finally:
+        s.close()
+    assert "steps_per_s" in s.text or "real" in s.text
+
+
+def test_sim_counts_episodes_as_record_numbers_files() -> None:
+    from democollect.session import run_sim
+
+    result = run_sim(load_recipe("pick_place"), episodes=2, seed=5, time_limit_s=1.0)
+    assert [r["episode"] for r in result["results"]] == [1, 2]
+    assert [r["seed"] for r in result["results"]] == [5, 6]

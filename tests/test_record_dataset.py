@@ -74,3 +74,23 @@ def test_the_lerobot_extra_commands_run(command: str, needs: str) -> None:
     exe = Path(sys.executable).parent / command
     out = subprocess.run([str(exe), "--help"], capture_output=True, text=True, timeout=300, env=ENV)
     assert out.returncode == 0, out.stderr[-2000:]
+
+
+def test_ctrl_c_keeps_the_episode_in_the_dataset_too(tmp_path: Path) -> None:
+    import time
+
+    from tests.pty_session import PtySession
+
+    s = PtySession(["record", "--task", "stack_blocks", "--headset", "sim", "--episodes", "3", "--out", "rec",
+                    "--dataset", "ds"], cwd=tmp_path)
+    try:
+        s.expect(r"episode 1: recording to")
+        time.sleep(2.0)
+        s.ctrl_c()
+        code = s.wait(timeout=300)  # the dataset's child finishes the episode it was given first
+    finally:
+        s.close()
+    assert code == 130
+    assert "Traceback" not in s.text and "KeyboardInterrupt" not in s.text
+    assert "appended as episode 0" in s.text
+    assert _load(_snippet(s.text.replace("\r", "")), tmp_path)["episodes"] == 1
