@@ -68,12 +68,22 @@ def test_dataset_into_a_folder_that_is_not_one_is_refused(tmp_path: Path) -> Non
     assert not (tmp_path / "rec").exists()  # refused before anything was recorded
 
 
-@pytest.mark.parametrize("command, needs", [("lerobot-train", "accelerate"), ("lerobot-dataset-viz", "rerun")])
-def test_the_lerobot_extra_commands_run(command: str, needs: str) -> None:
-    pytest.importorskip(needs, reason=f"{needs} comes with the lerobot extra (not in this environment yet)")
+@pytest.mark.parametrize("command", ["lerobot-train", "lerobot-dataset-viz"])
+def test_the_lerobot_commands_run_in_this_environment(command: str) -> None:
     exe = Path(sys.executable).parent / command
     out = subprocess.run([str(exe), "--help"], capture_output=True, text=True, timeout=300, env=ENV)
     assert out.returncode == 0, out.stderr[-2000:]
+
+
+@pytest.mark.parametrize("module", ["accelerate", "rerun"])
+def test_the_lerobot_extra_brings_what_those_commands_run_on(module: str) -> None:
+    # lerobot-train needs accelerate to train, lerobot-dataset-viz rerun to show: the extra's
+    # `training` and `dataset-viz` bring them (pyproject.toml)
+    mod = pytest.importorskip(module, reason=f"{module} comes with democollect[lerobot]; this environment predates it")
+    if module == "accelerate":
+        assert mod.Accelerator(cpu=True).device.type == "cpu"
+    else:
+        mod.init("democollect-test", spawn=False)  # what lerobot-dataset-viz starts with, no viewer
 
 
 def test_ctrl_c_keeps_the_episode_in_the_dataset_too(tmp_path: Path) -> None:
