@@ -102,6 +102,22 @@ def _working(label: str, seconds: float | None = None, enabled: bool = True) -> 
             done.set()
 
 
+@contextmanager
+def _frames_bar(label: str, enabled: bool = True) -> Iterator[Callable[[int, int | None], None] | None]:
+    """A progress bar on stderr (a terminal only) fed with (done, total) by the work itself."""
+    if not enabled or not sys.stderr.isatty():
+        yield None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                   console=Console(stderr=True), transient=True)
+    with bar:
+        task = bar.add_task(label, total=None)
+        yield lambda done, total: bar.update(task, completed=done, total=total)
+
+
 def _table(title: str, rows: list[tuple[str, object]]) -> None:
     click.echo(title)
     width = max(len(k) for k, _ in rows)
@@ -414,15 +430,18 @@ def _load_snippet(repo_id: str, root: Path) -> str:
 @click.option("--episode", default=0, show_default=True, type=int, help="episode index in --dataset")
 @click.option("--speed", default=1.0, show_default=True, type=float, help="playback speed (0: as fast as possible)")
 @click.option("--video", default=None, type=click.Path(path_type=Path), help="render the replay to this MP4")
+@click.option("--camera", default=None, help="with --video: a recipe camera by name (default the replay's view of the whole arm)")
+@click.option("--overlay", is_flag=True, help="with --video: time, episode and label on each frame")
 @click.option("--json", "as_json", is_flag=True)
-def replay_cmd(path, dataset, episode, speed, video, as_json) -> None:
+def replay_cmd(path, dataset, episode, speed, video, camera, overlay, as_json) -> None:
     """Replay a recorded episode (MCAP) or a dataset episode into the sim."""
     from democollect.replay import replay_dataset, replay_mcap
 
     if (path is None) == (dataset is None):
         raise click.UsageError("give an MCAP FILE or --dataset DIR")
-    with _working("replaying" + (f" to {video}" if video else ""), enabled=not as_json):
-        result = replay_mcap(path, speed=speed, video=video) if path else replay_dataset(dataset, episode, speed=speed, video=video)
+    with _frames_bar(f"rendering {video}", enabled=video is not None and not as_json) as progress:
+        kw = {"speed": speed, "video": video, "camera": camera, "overlay": overlay, "progress": progress}
+        result = replay_mcap(path, **kw) if path else replay_dataset(dataset, episode, **kw)
     if as_json:
         _echo_json(result)
     else:

@@ -152,7 +152,7 @@ def test_replay_video(short_episode, tmp_path):
     expected = int(np.floor(r["duration_s"] * 5.0 + 1e-9)) + 1
     info = probe(out)
     assert info.frames == expected == r["video_frames"]
-    assert (info.width, info.height) == (320, 240)  # the recipe's front camera
+    assert (info.width, info.height) == (480, 360)  # the replay's own view of the whole arm
     assert info.codec in ("h264", "mpeg4")
     assert info.bytes > 5_000
     assert not out.with_name(out.name + ".partial").exists()

@@ -20,6 +20,8 @@ def replay_mcap(
     timing: str = "auto",
     camera: str | None = None,
     video_fps: float = DEFAULT_VIDEO_FPS,
+    overlay: bool = False,
+    progress: Any = None,
 ) -> dict[str, Any]:
     """Replay a recorded episode (MCAP) in the sim; returns the figures (see docs/replay.md).
 
@@ -29,7 +31,8 @@ def replay_mcap(
     replay, when the recording has a sim snapshot). Raises ReplayError.
     """
     plan = plan_from_mcap(path, timing=timing)
-    return run_plan(plan, speed=speed, video=video, camera=camera, video_fps=video_fps).to_dict()
+    return run_plan(plan, speed=speed, video=video, camera=camera, video_fps=video_fps, overlay=overlay,
+                    progress=progress).to_dict()
 
 
 def replay_dataset(
@@ -42,6 +45,8 @@ def replay_dataset(
     camera: str | None = None,
     video_fps: float = DEFAULT_VIDEO_FPS,
     max_seed: int | None = None,
+    overlay: bool = False,
+    progress: Any = None,
 ) -> dict[str, Any]:
     """Replay episode `episode` of an exported LeRobot dataset, re-issuing its `action` at the dataset's fps.
 
@@ -52,7 +57,8 @@ def replay_dataset(
     from democollect.replay.dataset import plan_from_dataset
 
     plan = plan_from_dataset(dataset_dir, episode, recipe=recipe, max_seed=max_seed)
-    return run_plan(plan, speed=speed, video=video, camera=camera, video_fps=video_fps).to_dict()
+    return run_plan(plan, speed=speed, video=video, camera=camera, video_fps=video_fps, overlay=overlay,
+                    progress=progress).to_dict()
 
 
 def _mcap_files(paths: list[str | Path] | str | Path) -> list[Path]:

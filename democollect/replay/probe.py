@@ -37,7 +37,7 @@ class ReplayProbe:
     """A sim backend that measures itself at each physics step; everything else is the backend's own."""
 
     def __init__(self, backend: Any, plan: ReplayPlan, schedule: StepSchedule, *,
-                 frame: Callable[[], Any] | None, write_frame: Callable[[Any], None] | None,
+                 frame: Callable[[float], Any] | None, write_frame: Callable[[Any], None] | None,
                  on_step: Callable[[float], None], object_poses: Callable[[], dict[str, Pose]]) -> None:
         self._backend = backend
         self._plan = plan
@@ -87,6 +87,6 @@ class ReplayProbe:
                 self._oi += 1
         t = (k - s.origin) * backend.physics_dt
         while self._fi < s.n_frames and self._fi / s.video_fps <= t + 1e-9:
-            self._write_frame(self._frame())
+            self._write_frame(self._frame(self._fi / s.video_fps))
             self._fi += 1
         self.done = k >= s.end and self._ri >= ref.size and self._fi >= s.n_frames and self._oi >= len(self._final_due)

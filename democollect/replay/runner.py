@@ -19,6 +19,7 @@ possible); the results do not depend on it.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,12 +30,12 @@ from democollect.geometry import Pose
 from democollect.recipes import CameraSpec
 from democollect.replay.plan import ReplayError, ReplayPlan
 from democollect.replay.probe import ReplayProbe, StepSchedule
+from democollect.replay.video_frames import REPLAY_CAMERA, ReplayFrames
 from democollect.tasks import half_height
 from democollect.video import Mp4Writer, VideoError
 
 DEFAULT_VIDEO_FPS = 15.0
-DEFAULT_CAMERA = CameraSpec(name="replay", width=480, height=360, fov_deg=50.0, position=[1.3, 0.55, 0.75],
-                            look_at=[0.55, 0.0, 0.08])
+DEFAULT_CAMERA = REPLAY_CAMERA  # frames the whole arm and the workspace
 PENETRATION_TOLERANCE = 0.001  # m a start pose may sink into the table before it is lifted onto it
 
 
@@ -69,7 +70,7 @@ class ReplayResult:
 
 
 def pick_camera(plan: ReplayPlan, camera: str | None) -> CameraSpec:
-    """The recipe camera named `camera`, else the recipe's first camera, else a default view."""
+    """The recipe camera named `camera`, else the replay's own view (the whole arm and workspace)."""
     cams = {c.name: c for c in plan.recipe.cameras}
     if camera is not None:
         if camera == DEFAULT_CAMERA.name:
@@ -78,7 +79,7 @@ def pick_camera(plan: ReplayPlan, camera: str | None) -> CameraSpec:
             known = ", ".join([*cams, DEFAULT_CAMERA.name])
             raise ReplayError(f"no camera {camera!r} in recipe {plan.recipe.name} (known: {known})")
         return cams[camera]
-    return plan.recipe.cameras[0] if plan.recipe.cameras else DEFAULT_CAMERA
+    return DEFAULT_CAMERA
 
 
 def _onto_table(plan: ReplayPlan, key: str, pose: Pose) -> Pose:
@@ -135,8 +136,11 @@ def run_plan(
     *,
     camera: str | None = None,
     video_fps: float = DEFAULT_VIDEO_FPS,
+    overlay: bool = False,
+    progress: Callable[[int, int | None], None] | None = None,
 ) -> ReplayResult:
-    """Replay `plan` in a fresh workcell; with `video`, also render it to that MP4 file."""
+    """Replay `plan` in a fresh workcell; with `video`, also render it to that MP4 file
+    (`overlay`: time, episode and label on each frame; `progress(done, total)` per frame)."""
     from democollect.sim.workcell import Workcell  # lazy: pybullet
 
     wall0 = time.monotonic()
@@ -157,7 +161,12 @@ def run_plan(
         plan.targets = cell.target_poses()  # recorded ones, plus the layout's for any not recorded
         if video is not None:
             writer = Mp4Writer(video, fps=video_fps, width=spec.width, height=spec.height)
-        errors, grip_errors, n_commands, final = _run_on_core(cell, plan, pacer, writer, spec, video_fps)
+        frames_of = None
+        if writer is not None:
+            n_video = int(np.floor(plan.duration_s * video_fps + 1e-9)) + 1
+            frames_of = ReplayFrames(plan.recipe, spec, episode=Path(plan.source).stem, label=plan.label,
+                                     overlay=overlay, n_frames=n_video, progress=progress)
+        errors, grip_errors, n_commands, final = _run_on_core(cell, plan, pacer, writer, frames_of, video_fps)
         frames = writer.close().frames if writer is not None else 0
         writer = None
         results = cell.task.evaluate(cell.poses())
@@ -218,7 +227,7 @@ def _schedule(plan: ReplayPlan, physics_dt: float, start_step: int, video_fps: f
                         n_frames=n_frames, video_fps=video_fps)
 
 
-def _run_on_core(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: CameraSpec | None,
+def _run_on_core(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, frames_of: ReplayFrames | None,
                  video_fps: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Pose]]:
     """Drive the station core until the probe has seen the plan's last step.
 
@@ -232,7 +241,7 @@ def _run_on_core(cell: Any, plan: ReplayPlan, pacer: _Pacer, writer: Any, spec: 
 
     robot = cell.robot
     schedule = _schedule(plan, robot.physics_dt, robot.sim_step, video_fps, writer is not None)
-    probe = ReplayProbe(robot, plan, schedule, frame=(lambda: cell.render(spec)) if writer is not None else None,
+    probe = ReplayProbe(robot, plan, schedule, frame=(lambda t: frames_of.frame(cell, t)) if frames_of is not None else None,
                         write_frame=writer.write if writer is not None else None, on_step=pacer.wait,
                         object_poses=cell.object_poses)
     commands = RecordedCommands(schedule.cmd_steps, [(c.pose, c.gripper_width) for c in plan.commands],
