@@ -216,9 +216,12 @@ def teleop_cmd(recipe, headset, operator, seed, port, host, duration, episodes, 
 @click.option("--dataset", "dataset_dir", default=None, type=click.Path(file_okay=False, path_type=Path),
               help="also append each kept episode to the LeRobot dataset DIR as it is labelled (created, or resumed)")
 @click.option("--repo-id", default=None, help="with --dataset: its repo id (default democollect/<name of DIR>)")
+@click.option("--live", "live_port", default=None, type=click.IntRange(0, 65535),
+              help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
+@click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
 def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, dataset_dir,
-               repo_id, as_json) -> None:
+               repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
@@ -230,6 +233,12 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
         from democollect.export.append_process import DatasetAppender
 
         appender = DatasetAppender(dataset_dir, repo_id)
+    live = None
+    if live_port is not None:
+        from democollect.episodes.live_view import LiveView
+
+        live = LiveView(live_host, live_port)
+        click.echo(f"live view: open ws://{live_host}:{live.port} in Foxglove (Open connection > Foxglove WebSocket)", err=True)
 
     def on_listening(address: tuple[str, int]) -> None:
         say(address)
@@ -245,12 +254,17 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
         for r in appender.poll() if appender is not None else ():
             view.event(r.line())
 
-    with view:
-        summary = run_record(
-            recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
-            host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit, reset_time_s=reset_time,
-            on_event=view.event, on_status=on_status, on_manager=on_manager, on_listening=on_listening,
-        )
+    try:
+        with view:
+            summary = run_record(
+                recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
+                host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit,
+                reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
+                on_listening=on_listening, live=live,
+            )
+    finally:
+        if live is not None:
+            live.close()
     appended = []
     if appender is not None:
         if appender.submitted > len(appender.done) and not as_json:

@@ -30,7 +30,9 @@ from democollect.episodes.recorder import Recorder, RecordingSummary
 from democollect.errors import DemocollectError
 from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus, LinkState
 from democollect.core.station import StationCore
+from democollect.episodes.live_view import TeeSink
 from democollect.episodes.mcap_tap import McapTap
+from democollect.streams import RecordSink
 from democollect.session.numbering import ControlRate, episode_path, next_episode_number
 
 COMMANDS = ("start_stop", "success", "failure", "discard", "pause", "quit")
@@ -68,6 +70,7 @@ class SessionConfig:
     time_limit_s: float | None = None  # None: the recipe's
     reset_time_s: float | None = None
     record: bool = True  # False: run the lifecycle and labels without writing files (teleop)
+    live: RecordSink | None = None  # also serve each recorded message live (episodes.live_view.LiveView)
 
 
 @dataclass
@@ -293,7 +296,8 @@ class EpisodeManager:
         self._path = episode_path(self.task_dir, self.index, stamp)
         self._recorder = Recorder(self._path, self._start_metadata())
         self._recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", self.index), self.clock.time_ns())
-        self.station.begin_recording(McapTap(self._recorder, self.recipe, self.station.rig.cameras))
+        sink = self._recorder if self.config.live is None else TeeSink(self._recorder, self.config.live)
+        self.station.begin_recording(McapTap(sink, self.recipe, self.station.rig.cameras))
         self.on_event(f"episode {self.index}: recording to {self._path}")
 
     def _stop(self, reason: str) -> None:

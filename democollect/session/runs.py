@@ -18,6 +18,7 @@ from typing import Callable
 from democollect.core.station import StationCore
 from democollect.link.endpoint import STATION_PORT
 from democollect.recipes import Recipe
+from democollect.streams import RecordSink
 from democollect.session.manager import EpisodeManager, SessionConfig, SessionSummary
 from democollect.session.stations import open_sim_station, open_station, sim_headset_thread
 
@@ -84,11 +85,12 @@ def run_record(
     on_status: Callable[[dict], None] | None = None,
     on_manager: Callable[[EpisodeManager], None] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
+    live: RecordSink | None = None,
 ) -> SessionSummary:
-    """Record episodes to MCAP files in out_dir/<task>/."""
+    """Record episodes to MCAP files in out_dir/<task>/ (`live`: also serve every recorded message there)."""
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
-        auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True,
+        auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True, live=live,
     )
     summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening)
     return summary
