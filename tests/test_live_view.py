@@ -29,6 +29,7 @@ class FoxgloveClient(threading.Thread):
         self.received: dict[str, list[dict]] = {}
         self.stop = threading.Event()
         self.connected = threading.Event()
+        self.ops: list[dict] = []
 
     def run(self) -> None:
         with connect(f"ws://127.0.0.1:{self.port}", subprotocols=["foxglove.sdk.v1"]) as ws:
@@ -42,13 +43,21 @@ class FoxgloveClient(threading.Thread):
                     continue
                 if isinstance(msg, str):
                     op = json.loads(msg)
+                    retry: list[int] = []
                     if op.get("op") == "advertise":
-                        wanted = []
                         for c in op["channels"]:
-                            subs[next_id] = c["topic"]
-                            wanted.append({"id": next_id, "channelId": c["id"]})
-                            next_id += 1
-                        ws.send(json.dumps({"op": "subscribe", "subscriptions": wanted}))
+                            self.topics[c["id"]] = c["topic"]
+                            retry.append(c["id"])
+                    elif op.get("op") == "status" and op.get("message", "").startswith("Unknown channel ID:"):
+                        # foxglove-sdk may advertise a channel a moment before it takes subscriptions to it
+                        time.sleep(0.05)
+                        retry.append(int(op["message"].rsplit(":", 1)[1]))
+                    elif op.get("op") != "serverInfo":
+                        self.ops.append(op)
+                    for channel_id in retry:  # one subscription a message: a refusal touches only that one
+                        subs[next_id] = self.topics[channel_id]
+                        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": next_id, "channelId": channel_id}]}))
+                        next_id += 1
                 elif msg and msg[0] == MESSAGE_DATA:
                     sub_id, _log_time = struct.unpack_from("<IQ", msg, 1)
                     topic = subs.get(sub_id, "?")
@@ -73,7 +82,7 @@ def test_a_client_receives_the_scene_while_recording(tmp_path: Path) -> None:
     assert len(scenes) > 10, sorted(client.received)
     names = {e["id"] for s in scenes for e in s.get("entities", [])}
     assert any("block_1" in n for n in names), names
-    assert len(client.received.get(ch.ROBOT_STATE, [])) > 50
+    assert len(client.received.get(ch.ROBOT_STATE, [])) > 50, {k: len(v) for k, v in client.received.items()}
     assert live.dropped == 0
 
 
