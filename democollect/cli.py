@@ -122,16 +122,22 @@ def _station_options(f):
     f = click.option("--operator", default=None, help="simulated headset's operator (default scripted)")(f)
     f = click.option("--headset", type=click.Choice(["udp", "sim"]), default="udp", show_default=True,
                      help="udp: wait for a real headset; sim: a simulated headset in-process")(f)
+    f = click.option("--protocol", type=click.Choice(["auto", "v1", "openvr"]), default="auto", show_default=True,
+                     help="what the headset speaks: auto (told by its first datagram), v1, or openvr (the reference "
+                          "Unity app's text protocol); with --headset sim, openvr makes the simulated headset speak it")(f)
     return _recipe_options(f)
 
 
 def _listening(host: str) -> Callable[[tuple[str, int]], None]:
-    """What to print once the station waits for a real headset."""
+    """What to print once the station waits for a real headset: every address to point it at."""
 
     def say(address: tuple[str, int]) -> None:
+        from democollect.link.addresses import listening_addresses
+
         port = address[1]
-        click.echo(f"station listening on UDP {host}:{port}; point the headset app at this machine's address, port {port}",
-                   err=True)
+        where = ", ".join(listening_addresses(host)) or host
+        click.echo(f"station listening on UDP port {port} ({host}); point the headset app at one of: {where} "
+                   f"(port {port}); the protocol it speaks is shown once it is heard", err=True)
 
     return say
 
@@ -141,13 +147,13 @@ def _listening(host: str) -> Callable[[tuple[str, int]], None]:
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(recipe, headset, operator, seed, port, host, duration, episodes, as_json) -> None:
+def teleop_cmd(recipe, headset, protocol, operator, seed, port, host, duration, episodes, as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
-                        on_listening=_listening(host))
+                        on_listening=_listening(host), protocol=protocol)
     if as_json:
         _echo_json(result)
     else:
@@ -162,7 +168,8 @@ def teleop_cmd(recipe, headset, operator, seed, port, host, duration, episodes, 
 @click.option("--time-limit", default=None, type=float, help="episode time limit (s); default the recipe's")
 @click.option("--reset-time", default=None, type=float, help="pause between episodes (s); default the recipe's")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, time_limit, reset_time, as_json) -> None:
+def record_cmd(recipe, headset, protocol, operator, seed, port, host, episodes, out_dir, time_limit, reset_time,
+               as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
@@ -173,6 +180,7 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
             recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
             host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit, reset_time_s=reset_time,
             on_event=view.event, on_status=view.update, on_manager=view.attach, on_listening=_listening(host),
+            protocol=protocol,
         )
     result = {
         "episodes": [
@@ -200,15 +208,18 @@ def record_cmd(recipe, headset, operator, seed, port, host, episodes, out_dir, t
 @click.option("--rate", "rate_hz", default=None, type=float, help="frame rate (Hz); default the recipe's headset rate")
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until the station says done)")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="openvr: speak the reference app's text protocol (no buttons: start and stop at the station)")
 @click.option("--json", "as_json", is_flag=True)
-def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, as_json) -> None:
+def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protocol, as_json) -> None:
     """A simulated headset: a scripted operator talking to a station over UDP."""
     from democollect.operators.sim_headset import SimulatedHeadset
 
     host, _, port = station_addr.rpartition(":")
     if not host or not port.isdigit():
         raise click.BadParameter("expected HOST:PORT", param_hint="--station")
-    headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed)
+    headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed,
+                               protocol=protocol)
     report = headset.run(duration_s=duration)
     if as_json:
         _echo_json(report.to_dict())

@@ -32,6 +32,8 @@ from pydantic import (
 )
 
 from democollect.errors import DemocollectError
+from democollect.link.openvr_endpoint import REFERENCE_CLOSED_ANGLES, REFERENCE_OPEN_ANGLES, FingerCalibration
+from democollect.link.text_codec import DEFAULT_ORIGIN
 from democollect.resources import recipes_dir
 from democollect.robots.registry import backend_names, backend_settings_models
 # PoseSpec and the number types are defined beside the robot settings (which may not
@@ -310,6 +312,26 @@ class RatesSpec(_Strict):
     scene_tick_hz: Positive = 30.0
 
 
+FiveFloats = Annotated[list[float], Field(min_length=5, max_length=5)]
+
+
+class OpenVRSpec(_Strict):
+    """How the reference headset app's text protocol maps to this station (docs/protocol.md, part 2)."""
+
+    origin: Vec3 = list(DEFAULT_ORIGIN)  # world position of the app's Unity origin (m)
+    finger_open_angles: FiveFloats = list(REFERENCE_OPEN_ANGLES)  # the app's angle (rad) of an open finger
+    finger_closed_angles: FiveFloats = list(REFERENCE_CLOSED_ANGLES)  # ... and of a closed one
+
+    @model_validator(mode="after")
+    def _calibration(self) -> "OpenVRSpec":
+        FingerCalibration(tuple(self.finger_open_angles), tuple(self.finger_closed_angles))  # ValueError if bad
+        return self
+
+    def fingers(self) -> FingerCalibration:
+        """The finger calibration of the app's angles."""
+        return FingerCalibration(tuple(self.finger_open_angles), tuple(self.finger_closed_angles))
+
+
 class EpisodeSpec(_Strict):
     """Episode time limit and reset time (s)."""
 
@@ -332,6 +354,7 @@ class Recipe(_Strict):
     cameras: list[_Camera] = []
     rates: RatesSpec = RatesSpec()
     episode: EpisodeSpec = EpisodeSpec()
+    openvr: OpenVRSpec = OpenVRSpec()
     source: str | None = Field(default=None, description="file the recipe was loaded from (filled in by load)")
 
     @model_validator(mode="after")

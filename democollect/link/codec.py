@@ -116,19 +116,27 @@ _POSE_TO_UNITY_T = _TO_UNITY_T[:7, :7].copy()
 _POSE_TO_WORLD_T = _TO_WORLD_T[:7, :7].copy()
 
 
-def to_wire_frame(rows: np.ndarray) -> np.ndarray:
+def to_wire_frame(rows: np.ndarray, origin: Iterable[float] | None = None) -> np.ndarray:
     """World-frame rows (n, 7) poses or (n, 13) object records -> the wire's Unity frame.
 
-    For other codecs (text_codec) so that the frame change stays in this module.
+    For other codecs (text_codec) so that the frame change stays in this module. `origin`:
+    the world point that is the wire's origin (v1: the world origin; the reference app: 0.6 m
+    in front of the robot base).
     """
     k = rows.shape[1]
-    return rows @ (_POSE_TO_UNITY_T if k == 7 else _TO_UNITY_T)
+    out = rows @ (_POSE_TO_UNITY_T if k == 7 else _TO_UNITY_T)
+    if origin is not None:
+        out[:, 0:3] -= world_vector_to_unity(np.asarray(list(origin), dtype=float))
+    return out
 
 
-def from_wire_frame(rows: np.ndarray) -> np.ndarray:
+def from_wire_frame(rows: np.ndarray, origin: Iterable[float] | None = None) -> np.ndarray:
     """Unity-frame rows (n, 7) or (n, 13) -> world frame (inverse of `to_wire_frame`)."""
     k = rows.shape[1]
-    return rows @ (_POSE_TO_WORLD_T if k == 7 else _TO_WORLD_T)
+    out = rows @ (_POSE_TO_WORLD_T if k == 7 else _TO_WORLD_T)
+    if origin is not None:
+        out[:, 0:3] += np.asarray(list(origin), dtype=float)
+    return out
 
 
 def rows_to_poses(w: np.ndarray) -> list[Pose]:

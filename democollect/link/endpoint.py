@@ -70,9 +70,11 @@ class LinkEndpoint(Generic[In, Out]):
     for liveness and expiry (time.monotonic); `time_ns` - the sender timestamp
     (time.time_ns); `session_takeover_s`, `reassembly_timeout_s`, `max_partial_messages`,
     `max_fragments` - see `Receiver`; `rcvbuf` - socket receive buffer to ask for;
-    `wire` - carry datagrams on this wire instead of binding a UDP socket.
+    `wire` - carry datagrams on this wire instead of binding a UDP socket; `stats` - count
+    in these LinkStats (shared with another endpoint on the same port).
     """
 
+    protocol = "v1"
     receives: ClassVar[type]
     sends: ClassVar[type]
     _receive_type: ClassVar[int]
@@ -94,13 +96,14 @@ class LinkEndpoint(Generic[In, Out]):
         max_fragments: int = 1024,
         rcvbuf: int = 1 << 20,
         wire: DatagramWire | None = None,
+        stats: LinkStats | None = None,
     ) -> None:
         if not 0 < max_payload <= MAX_FRAGMENT_PAYLOAD:
             raise ValueError(f"max_payload must be within 1..{MAX_FRAGMENT_PAYLOAD}")
         self.session_id = new_session_id() if session_id is None else int(session_id)
         if not 0 < self.session_id < 2**32:
             raise ValueError("session_id must be within 1..2**32-1")
-        self.stats = LinkStats(peer=peer)
+        self.stats = stats if stats is not None else LinkStats(peer=peer)
         self.learn_peer = learn_peer
         self.max_payload = max_payload
         self._clock = clock

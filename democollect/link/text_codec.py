@@ -1,83 +1,133 @@
-"""The reference system's text protocol (OpenVR / TeleoperationUnity), for comparison benchmarks.
+"""The reference headset app's text protocol ("openvr": Abraham190137/TeleoperationUnity).
 
-Station -> headset, one UTF-8 datagram, lines separated by "\\n":
+One UTF-8 datagram per message; lines split by "\\n", fields by "\\t", vector components
+by ",". Byte by byte, with an example each way: docs/protocol.md, part 2.
 
-    <message index>
-    _deleteItem<TAB><key>                                        one per delete
-    _newItem<TAB><type><TAB><key><TAB><sx>,<sy>,<sz><TAB><r>,<g>,<b>,<a>   one per create (RGB 0..255, A 0..1)
-    <key><TAB><px>,<py>,<pz><TAB><vx>,<vy>,<vz><TAB><qx>,<qy>,<qz>,<qw><TAB><wx>,<wy>,<wz>   one per object
+Station -> headset:
+
+    <message index>                                  the app skips a message whose index equals the last one
+    _deleteItem<TAB><key>                            one per delete
+    _newItem<TAB>block<TAB><key><TAB><sx>,<sy>,<sz><TAB><r>,<g>,<b>,<a>   RGB 0..255, alpha 0..1
+    <key><TAB><px>,<py>,<pz><TAB><vx>,<vy>,<vz><TAB><qx>,<qy>,<qz>,<qw><TAB><wx>,<wy>,<wz>
     _hand<TAB><px>,<py>,<pz><TAB><qx>,<qy>,<qz>,<qw><TAB><width>
 
 Headset -> station, four lines:
 
     _inventory<TAB><key><TAB>...
     _unknown<TAB><key><TAB>...
-    (<x>, <y>, <z>)<TAB>(<qx>, <qy>, <qz>, <qw>)              Unity's Vector3/Quaternion.ToString("F5")
-    <half width><TAB>            or five finger bends, each followed by a tab
+    (<x>, <y>, <z>)<TAB>(<qx>, <qy>, <qz>, <qw>)     Unity's Vector3 / Quaternion .ToString("F5")
+    <half width><TAB>       or five finger angles (rad) each followed by a tab, or nothing
 
-Numbers as Python's str(float) one way and Unity's "F5" the other, all in the Unity frame;
-the reference app sends half the gripper width (one finger's travel). The text protocol
-has no buttons, controller pose, goal feedback, episode status, session or sender time:
-those fields decode to their defaults, and a message that does not fit one 64 KB datagram
-cannot be sent at all (which is where the reference broke, at about 240 objects).
+Everything on the wire is in the Unity frame (left-handed, y up) with its origin at
+`origin`, a world-frame point (the reference rig: 0.6 m in front of the robot base); the
+axes and the maps are those of the v1 codec (`codec.to_wire_frame`). The text protocol has
+no buttons, pause, session, sequence numbers, sender time or goal feedback: the endpoint
+(openvr_endpoint.py) supplies what a HeadsetFrame needs of those.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
 import numpy as np
 
+from democollect.geometry import Pose
 from democollect.link.codec import CodecError, from_wire_frame, rows_to_poses, to_wire_frame
-from democollect.link.messages import HeadsetFrame, ObjectCreate, ObjectDescriptor, ObjectUpdate, StationUpdate
+from democollect.link.messages import ObjectCreate, ObjectDescriptor, ObjectUpdate, StationUpdate
 
-MAX_DATAGRAM = 65507  # the largest UDP payload over IPv4
-
-
-def _check_key(k: str) -> str:
-    if "\t" in k or "\n" in k or k.startswith("_") or k == "":
-        raise ValueError(f"key {k!r} cannot travel in the text protocol (tab, newline, leading '_' or empty)")
-    return k
+MAX_DATAGRAM = 65507  # the largest UDP payload over IPv4: the app receives one datagram per message
+DEFAULT_ORIGIN = (0.6, 0.0, 0.0)  # world position of the app's Unity origin on the reference rig
 
 
-def _nums(values: list[float]) -> str:
-    return ",".join(map(str, values))
+def key_ok(key: str) -> bool:
+    """Whether a key can travel in the text protocol: not empty, no tab or newline, no leading '_' (the app's commands)."""
+    return bool(key) and not key.startswith("_") and "\t" not in key and "\n" not in key
 
 
-def encode_station_update_text(m: StationUpdate) -> bytes:
-    """The reference station's text for a StationUpdate (message index = seq)."""
-    n = len(m.objects)
+def num(x: float) -> str:
+    """A number as the station writes it: up to 6 significant digits, never '-0'."""
+    x = float(x) + 0.0  # -0.0 + 0.0 is 0.0
+    text = f"{x:.6g}"
+    return "0" if text == "-0" else text
+
+
+def _nums(values) -> str:  # type: ignore[no-untyped-def]
+    return ",".join(num(v) for v in values)
+
+
+# ---------------------------------------------------------------- station -> headset
+
+
+def wire_rows(m: StationUpdate, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> np.ndarray:
+    """(1 + n, 13) wire-frame rows: the hand (zero velocities), then every object of `m`."""
     h = m.hand_pose
-    rows = [np.concatenate((h.position, h.orientation, np.zeros(6)))]
-    rows += [np.concatenate((o.pose.position, o.pose.orientation, o.velocity, o.angular_velocity)) for o in m.objects]
-    u = to_wire_frame(np.array(rows).reshape(n + 1, 13)).tolist()
-    lines = [str(m.seq)]
-    lines += [f"_deleteItem\t{_check_key(k)}" for k in m.deletes]
-    for c in m.creates:
-        d = c.descriptor
-        rgb = [round(x * 255) for x in d.color[:3]]
-        lines.append(f"_newItem\t{d.type}\t{_check_key(c.key)}\t{_nums(list(d.size))}\t{_nums([*rgb, d.color[3]])}")
-    for o, r in zip(m.objects, u[1:]):
-        lines.append(f"{_check_key(o.key)}\t{_nums(r[0:3])}\t{_nums(r[7:10])}\t{_nums(r[3:7])}\t{_nums(r[10:13])}")
-    lines.append(f"_hand\t{_nums(u[0][0:3])}\t{_nums(u[0][3:7])}\t{m.gripper_width}")
+    parts = [h.position, h.orientation, np.zeros(6)]
+    for o in m.objects:
+        parts += (o.pose.position, o.pose.orientation, o.velocity, o.angular_velocity)
+    return to_wire_frame(np.concatenate(parts).reshape(len(m.objects) + 1, 13), origin)
+
+
+_OBJECT_FMT = "%s\t%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g"
+_APP_ORDER = [0, 1, 2, 7, 8, 9, 3, 4, 5, 6, 10, 11, 12]  # position, velocity, quaternion, angular velocity
+
+
+def object_lines(keys: list[str], rows: np.ndarray, order: Iterable[int]) -> list[str]:
+    """The update lines of objects `order` (indices into `keys` and their Unity rows (n, 13):
+    position, quaternion, velocity, angular velocity), one per object, as `num` writes numbers."""
+    cols = (np.asarray(rows, dtype=float).reshape(-1, 13)[:, _APP_ORDER] + 0.0).tolist()
+    return [_OBJECT_FMT % (keys[i], *cols[i]) for i in order]
+
+
+def create_line(c: ObjectCreate) -> str:
+    """The `_newItem` line of a create (RGB scaled to 0..255)."""
+    d = c.descriptor
+    rgb = [str(int(round(min(max(x, 0.0), 1.0) * 255))) for x in d.color[:3]]
+    return f"_newItem\t{d.type}\t{c.key}\t{_nums(d.size)}\t{','.join(rgb)},{num(d.color[3])}"
+
+
+def hand_line(row: np.ndarray, width: float) -> str:
+    """The `_hand` line: position, quaternion, full gripper width."""
+    return f"_hand\t{_nums(row[0:3])}\t{_nums(row[3:7])}\t{num(width)}"
+
+
+def encode_station_update_text(m: StationUpdate, index: int,
+                               origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> bytes:
+    """The whole update as one message (no budget: see openvr_endpoint for that). Keys that
+    cannot travel (key_ok) are left out."""
+    rows = wire_rows(m, origin)
+    lines = [str(int(index))]
+    lines += [f"_deleteItem\t{k}" for k in m.deletes if key_ok(k)]
+    lines += [create_line(c) for c in m.creates if key_ok(c.key)]
+    sent = [i for i, o in enumerate(m.objects) if key_ok(o.key)]
+    lines += object_lines([o.key for o in m.objects], rows[1:], sent)
+    lines.append(hand_line(rows[0], m.gripper_width))
     return "\n".join(lines).encode("utf-8")
 
 
 def _floats(text: str, n: int, what: str) -> list[float]:
     try:
-        v = [float(x) for x in text.strip("()").split(",")]
+        v = [float(x) for x in text.strip().strip("()").split(",")]
     except ValueError:
         raise CodecError(f"{what}: not numbers: {text[:40]!r}") from None
     if len(v) != n:
         raise CodecError(f"{what}: {len(v)} numbers, expected {n}")
+    if not all(map(math.isfinite, v)):
+        raise CodecError(f"{what}: non-finite value")
     return v
 
 
-def decode_station_update_text(data: bytes) -> StationUpdate:
-    """A StationUpdate from the reference station's text; raises CodecError."""
+def decode_station_update_text(data: bytes, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> tuple[int, StationUpdate]:
+    """(message index, StationUpdate) from the station's text; raises CodecError.
+
+    The update has no goal feedback or episode status (the protocol has none).
+    """
     try:
         lines = data.decode("utf-8").split("\n")
-        seq = int(lines[0])
+        index = int(lines[0])
     except (UnicodeDecodeError, ValueError):
-        raise CodecError("not a reference station message (first line must be the message index)") from None
+        raise CodecError("not a station text message (the first line must be the message index)") from None
     keys: list[str] = []
     rows: list[list[float]] = []
     hand_row: list[float] | None = None
@@ -90,12 +140,11 @@ def decode_station_update_text(data: bytes) -> StationUpdate:
         elif f[0] == "_newItem" and len(f) == 5:
             size = _floats(f[3], 3, "size")
             r, g, b, a = _floats(f[4], 4, "colour")
-            desc = ObjectDescriptor(f[1], tuple(size), (r / 255, g / 255, b / 255, a))  # type: ignore[arg-type]
-            creates.append(ObjectCreate(f[2], desc))
+            creates.append(ObjectCreate(f[2], ObjectDescriptor(f[1], tuple(size), (r / 255, g / 255, b / 255, a))))  # type: ignore[arg-type]
         elif f[0] == "_hand" and len(f) == 4:
             hand_row = _floats(f[1], 3, "hand position") + _floats(f[2], 4, "hand rotation") + [0.0] * 6
             width = _floats(f[3], 1, "width")[0]
-        elif len(f) == 5 and not f[0].startswith("_"):
+        elif len(f) == 5 and key_ok(f[0]):
             pos, vel = _floats(f[1], 3, "position"), _floats(f[2], 3, "velocity")
             rot, avel = _floats(f[3], 4, "rotation"), _floats(f[4], 3, "angular velocity")
             keys.append(f[0])
@@ -104,39 +153,54 @@ def decode_station_update_text(data: bytes) -> StationUpdate:
             raise CodecError(f"unreadable line {line[:40]!r}")
     if hand_row is None:
         raise CodecError("no _hand line")
-    w = from_wire_frame(np.array([hand_row, *rows]))
+    w = from_wire_frame(np.array([hand_row, *rows]), origin)
     hand, *poses = rows_to_poses(w)
-    if not np.isfinite(w).all() or not np.isfinite(width):
-        raise CodecError("non-finite value")
     objects = [ObjectUpdate(k, p, w[i, 7:10], w[i, 10:13]) for i, (k, p) in enumerate(zip(keys, poses), 1)]
-    m = StationUpdate(hand_pose=hand, gripper_width=width, objects=objects, creates=creates, deletes=deletes)
-    m.seq = seq
-    return m
+    return index, StationUpdate(hand_pose=hand, gripper_width=width, objects=objects, creates=creates, deletes=deletes)
 
 
-def _f5(values: list[float]) -> str:
+# ---------------------------------------------------------------- headset -> station
+
+
+@dataclass
+class AppFrame:
+    """What one headset text message says (world frame)."""
+
+    goal_pose: Pose
+    known_keys: list[str] = field(default_factory=list)
+    unknown_keys: list[str] = field(default_factory=list)
+    half_width: float | None = None  # controller mode: the goal half-opening (m)
+    finger_angles: np.ndarray | None = None  # hand-tracking mode: (5,) rad, thumb .. little
+
+
+def _f5(values) -> str:  # type: ignore[no-untyped-def]
     return "(" + ", ".join(f"{x:.5f}" for x in values) + ")"
 
 
-def encode_headset_frame_text(m: HeadsetFrame) -> bytes:
-    """The reference headset app's text for a HeadsetFrame (goal, width or bends, keys)."""
-    g = m.goal_pose
-    u = to_wire_frame(np.concatenate((g.position, g.orientation)).reshape(1, 7))[0].tolist()
-    if m.finger_bends is not None:
-        grip = "".join(f"{b:.5f}\t" for b in m.finger_bends)
+def encode_headset_text(frame: AppFrame, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> bytes:
+    """The app's message for a goal, its keys and its finger line (as the app writes it)."""
+    g = frame.goal_pose
+    u = to_wire_frame(np.concatenate((g.position, g.orientation)).reshape(1, 7), origin)[0]
+    if frame.finger_angles is not None:
+        grip = "".join(f"{a:.5f}\t" for a in frame.finger_angles)
+    elif frame.half_width is not None:
+        grip = f"{frame.half_width:.5f}\t"
     else:
-        grip = f"{m.gripper_width / 2:.5f}\t"
-    inventory = "".join("\t" + _check_key(k) for k in m.known_keys)
-    unknown = "".join("\t" + _check_key(k) for k in m.unknown_keys)
+        grip = ""
+    inventory = "".join("\t" + k for k in frame.known_keys if key_ok(k))
+    unknown = "".join("\t" + k for k in frame.unknown_keys if key_ok(k))
     return f"_inventory{inventory}\n_unknown{unknown}\n{_f5(u[0:3])}\t{_f5(u[3:7])}\n{grip}".encode("utf-8")
 
 
-def decode_headset_frame_text(data: bytes) -> HeadsetFrame:
-    """A HeadsetFrame from the reference headset app's text; raises CodecError."""
+def decode_headset_text(data: bytes, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> AppFrame:
+    """An AppFrame from the app's text; raises CodecError."""
     try:
-        inventory, unknown, pose, grip = data.decode("utf-8").split("\n")
-    except (UnicodeDecodeError, ValueError):
-        raise CodecError("not a reference headset message (four lines expected)") from None
+        lines = data.decode("utf-8").split("\n")
+    except UnicodeDecodeError:
+        raise CodecError("headset text is not UTF-8") from None
+    if len(lines) != 4:
+        raise CodecError(f"headset text has {len(lines)} lines, expected 4")
+    inventory, unknown, pose, grip = lines
     inv, unk = inventory.split("\t"), unknown.split("\t")
     if inv[0] != "_inventory" or unk[0] != "_unknown":
         raise CodecError("missing _inventory / _unknown line")
@@ -144,20 +208,19 @@ def decode_headset_frame_text(data: bytes) -> HeadsetFrame:
     if len(parts) != 2:
         raise CodecError("pose line must be (position)<TAB>(rotation)")
     row = np.array([_floats(parts[0], 3, "goal position") + _floats(parts[1], 4, "goal rotation")])
-    (goal,) = rows_to_poses(from_wire_frame(row))
-    g = [x for x in grip.split("\t") if x != ""]
-    values = _floats(",".join(g), len(g), "gripper") if g else []
-    if len(values) == 1:
-        width, bends = 2 * values[0], None
-    elif len(values) == 5:
-        width, bends = 0.0, np.array(values)
-    else:
-        raise CodecError(f"gripper line has {len(values)} numbers (1 width or 5 finger bends)")
-    if not np.isfinite(values).all():
-        raise CodecError("non-finite gripper value")
-    return HeadsetFrame(goal_pose=goal, gripper_width=width, finger_bends=bends, known_keys=inv[1:], unknown_keys=unk[1:])
+    (goal,) = rows_to_poses(from_wire_frame(row, origin))
+    values = [x for x in grip.split("\t") if x.strip() != ""]
+    numbers = _floats(",".join(values), len(values), "finger line") if values else []
+    frame = AppFrame(goal, [k for k in inv[1:] if k], [k for k in unk[1:] if k])
+    if len(numbers) == 1:
+        frame.half_width = numbers[0]
+    elif len(numbers) == 5:
+        frame.finger_angles = np.array(numbers)
+    elif numbers:
+        raise CodecError(f"finger line has {len(numbers)} numbers (1 half width or 5 finger angles)")
+    return frame
 
 
-def station_text_fits(m: StationUpdate) -> bool:
-    """Whether the reference protocol could send this update at all (one datagram)."""
-    return len(encode_station_update_text(m)) <= MAX_DATAGRAM
+def station_text_fits(m: StationUpdate, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> bool:
+    """Whether the whole update fits one datagram (else the endpoint sends it in parts)."""
+    return len(encode_station_update_text(m, 1, origin)) <= MAX_DATAGRAM

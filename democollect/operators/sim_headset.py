@@ -5,6 +5,11 @@ gripper width, objects by key, episode status). Each frame it asks its operator 
 and sends it, with the keys it knows and the ones it was sent updates for but lacks.
 It presses start/stop when the operator says the task is done.
 
+It speaks v1 or, with `protocol="openvr"`, the reference app's text protocol. That one
+carries no buttons and no episode status: as with the reference app, the person then
+works the episode from the terminal, so the headset needs a `terminal` (see `Terminal`)
+to read the episode state from and to press start/stop on.
+
 It runs in real time in its own thread (`run`, over UDP or any headset endpoint), or on a
 sim clock (`drive_on`): each frame is then a timer of the clock, so a sim run interleaves
 headset and station deterministically.
@@ -17,13 +22,14 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
 from democollect.geometry import Pose
 from democollect.link.endpoint import Address, HeadsetEndpoint
-from democollect.link.messages import Buttons, EpisodeState, HeadsetFrame, StationUpdate
+from democollect.link.messages import Buttons, EpisodeState, EpisodeStatus, HeadsetFrame, StationUpdate
+from democollect.link.openvr_endpoint import OpenVRHeadsetEndpoint
 from democollect.link.scene_sync import HeadsetScene
 from democollect.operators import OperatorObservation, make_operator
 from democollect.recipes import Recipe
@@ -57,6 +63,16 @@ class HeadsetReport:
         }
 
 
+class Terminal(Protocol):
+    """The station's terminal as the operator uses it (for a protocol without buttons or episode status)."""
+
+    def episode(self) -> EpisodeStatus:
+        """The episode state the terminal shows."""
+
+    def press(self, command: str) -> None:
+        """Press a control key (e.g. "start_stop")."""
+
+
 class SimulatedHeadset:
     """Runs an operator at a frame rate (with jitter) against a station over UDP."""
 
@@ -71,17 +87,30 @@ class SimulatedHeadset:
         flood: bool = False,
         host: str = "127.0.0.1",
         port: int = 0,
-        endpoint: HeadsetEndpoint | None = None,
+        endpoint: HeadsetEndpoint | OpenVRHeadsetEndpoint | None = None,
         clock: Callable[[], float] = time.monotonic,
+        protocol: str = "v1",
+        terminal: Terminal | None = None,
     ) -> None:
         """`endpoint` replaces the UDP endpoint to `station` (e.g. an in-process link's headset
-        side); `clock` is the time the headset lives in (monotonic seconds)."""
+        side); `clock` is the time the headset lives in (monotonic seconds); `protocol` is
+        "v1" or "openvr" (then `terminal`, which may be set later, gives the episode state)."""
+        if protocol not in ("v1", "openvr"):
+            raise ValueError(f"a simulated headset speaks v1 or openvr, not {protocol!r}")
         self.recipe = recipe
         self.rate_hz = rate_hz or recipe.rates.headset_hz
         self.jitter = jitter
         self.flood = flood
         self.seed = seed
-        self.endpoint = endpoint if endpoint is not None else HeadsetEndpoint(station, host=host, port=port)
+        self.protocol = protocol
+        self.terminal = terminal
+        if endpoint is None:
+            if protocol == "openvr":
+                endpoint = OpenVRHeadsetEndpoint(station, host=host, port=port, origin=tuple(recipe.openvr.origin),
+                                                 fingers=recipe.openvr.fingers())
+            else:
+                endpoint = HeadsetEndpoint(station, host=host, port=port)
+        self.endpoint = endpoint
         self._now = clock
         self.operator = make_operator(operator, recipe, seed)
         self.scene = HeadsetScene()
@@ -144,10 +173,20 @@ class SimulatedHeadset:
 
     # --- internals -----------------------------------------------------------------------
 
+    def _episode(self) -> EpisodeStatus | None:
+        """The episode as the operator sees it: on the headset (v1) or on the terminal (openvr)."""
+        if self.protocol == "openvr":
+            # Without a terminal (a headset process of its own) the operator cannot see the
+            # episode: it works from the first update on, and stops when its task is done.
+            return self.terminal.episode() if self.terminal is not None else EpisodeStatus(EpisodeState.RECORDING, 1)
+        return None if self._last is None else self._last.episode
+
     def _frame(self, now: float) -> bool:
         """Take the station's updates and send one frame; False once the station is done."""
         self._receive()
-        if self._last is not None and self._last.episode.state == EpisodeState.DONE:
+        self._follow_episode()
+        ep = self._episode()
+        if ep is not None and ep.state == EpisodeState.DONE:
             return False
         self._send_frame(now)
         return True
@@ -184,7 +223,15 @@ class SimulatedHeadset:
             if sent is not None:
                 rep.rtts_ns.append(now_ns - sent)
             self._last = u
-        ep = self._last.episode
+        if len(self._send_ns) > 4096:  # goals never answered (lost): forget the oldest
+            for k in sorted(self._send_ns)[:2048]:
+                del self._send_ns[k]
+
+    def _follow_episode(self) -> None:
+        ep = self._episode()
+        if ep is None:
+            return
+        rep = self._report
         rep.last_state = ep.state.name.lower()
         if ep.state == EpisodeState.RECORDING and ep.index != self._episode_index:
             self._episode_index = ep.index
@@ -192,16 +239,13 @@ class SimulatedHeadset:
             self._done_pressed = False
             self.operator.reset(self.seed + ep.index - 1)
             rep.episodes_seen += 1
-        if len(self._send_ns) > 4096:  # goals never answered (lost): forget the oldest
-            for k in sorted(self._send_ns)[:2048]:
-                del self._send_ns[k]
 
     def _send_frame(self, now: float) -> None:
         last = self._last
         goal_valid = last is not None
         if last is None:
             goal, width = Pose(), 0.0  # a hello: the hand is not known yet, so no goal
-        elif last.episode.state == EpisodeState.RECORDING and not self._done_pressed:
+        elif (ep := self._episode()) is not None and ep.state == EpisodeState.RECORDING and not self._done_pressed:
             obs = OperatorObservation(
                 t=now - self._episode_t0,
                 ee_pose=last.hand_pose,
@@ -211,7 +255,11 @@ class SimulatedHeadset:
             action = self.operator.act(obs)
             goal, width = action.goal, action.gripper_width
             if action.done:
-                self._buttons = self._buttons.press("start_stop")
+                if self.protocol == "openvr":
+                    if self.terminal is not None:
+                        self.terminal.press("start_stop")  # no buttons in this protocol: the terminal's key
+                else:
+                    self._buttons = self._buttons.press("start_stop")
                 self._done_pressed = True
                 self._report.presses += 1
         else:

@@ -17,6 +17,7 @@ from typing import Callable
 
 from democollect.core.station import StationCore
 from democollect.link.endpoint import STATION_PORT
+from democollect.link.messages import EpisodeStatus
 from democollect.recipes import Recipe
 from democollect.session.manager import EpisodeManager, SessionConfig, SessionSummary
 from democollect.session.stations import open_sim_station, open_station, sim_headset_thread
@@ -32,22 +33,28 @@ def _session(
     on_manager: Callable[[EpisodeManager], None] | None = None,
     should_stop: Callable[[], bool] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
+    protocol: str = "auto",
 ) -> tuple[SessionSummary, dict]:
     """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures.
 
-    `on_listening` is called with the bound (host, port) once the station waits for a real headset.
+    `on_listening` is called with the bound (host, port) once the station waits for a real
+    headset. `protocol` is what the station hears ("auto", "v1", "openvr"); a simulated
+    headset speaks openvr when it is "openvr", else v1. Which protocol a headset speaks is
+    told to `on_event` when it is first heard.
     """
     sim_headset = config.headset == "sim"
     if sim_headset:
         host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
-    with open_station(recipe, seed=config.seed, host=host, port=port) as station:
+    with open_station(recipe, seed=config.seed, host=host, port=port, protocol=protocol, on_notice=on_event) as station:
         if on_listening is not None and not sim_headset:
             on_listening(station.transport.address)
         manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
         if on_manager is not None:
             on_manager(manager)
         if sim_headset:
-            with sim_headset_thread(recipe, station, config.operator, config.seed) as sim:
+            headset_protocol = "openvr" if protocol == "openvr" else "v1"
+            with sim_headset_thread(recipe, station, config.operator, config.seed, protocol=headset_protocol,
+                                    terminal=ManagerTerminal(manager)) as sim:
                 summary = manager.run()
                 headset_report = sim.report().to_dict()
         else:
@@ -55,6 +62,23 @@ def _session(
             headset_report = {}
         loop = _loop_figures(station, headset_report)
     return summary, loop
+
+
+class ManagerTerminal:
+    """The terminal as a simulated operator uses it: the episode the status view shows, and
+    the control keys (for a headset protocol with neither buttons nor episode status)."""
+
+    def __init__(self, manager: EpisodeManager) -> None:
+        self.manager = manager
+
+    def episode(self) -> EpisodeStatus:
+        """The manager's episode state and index (as the status view shows them)."""
+        m = self.manager
+        return EpisodeStatus(state=m.state, index=m.index, count=m.config.episodes or 0)
+
+    def press(self, command: str) -> None:
+        """A key press: the same as the terminal's."""
+        self.manager.submit(command)
 
 
 def _loop_figures(station: StationCore, headset_report: dict) -> dict:
@@ -84,13 +108,15 @@ def run_record(
     on_status: Callable[[dict], None] | None = None,
     on_manager: Callable[[EpisodeManager], None] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
+    protocol: str = "auto",
 ) -> SessionSummary:
-    """Record episodes to MCAP files in out_dir/<task>/."""
+    """Record episodes to MCAP files in out_dir/<task>/ (`protocol`: what the headset speaks)."""
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
         auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True,
     )
-    summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening)
+    summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening,
+                              protocol=protocol)
     return summary
 
 
@@ -105,6 +131,7 @@ def run_teleop(
     episodes: int | None = None,
     on_event: Callable[[str], None] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
+    protocol: str = "auto",
 ) -> dict:
     """Run the loop without recording; with a simulated headset, count episode successes."""
     import time
@@ -115,7 +142,8 @@ def run_teleop(
         auto_start=headset == "sim", record=False,
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
-    summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening)
+    summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening,
+                             protocol=protocol)
     kept = summary.kept
     successes = sum(1 for e in kept if e.label == "success")
     return {
@@ -144,6 +172,7 @@ def run_sim(
     on_event: Callable[[str], None] | None = None,
     out_dir: Path | None = None,
     time_limit_s: float | None = None,
+    protocol: str = "v1",
 ) -> dict:
     """Run `episodes` operator episodes (layouts seed, seed+1, ...) on the sim clock.
 
@@ -152,7 +181,7 @@ def run_sim(
     recorded to out_dir/<task>/ as `record` would (log times are sim time from a fixed
     epoch; the recipe's cameras are rendered). Returns {"task", "operator", "rate_hz",
     "episodes", "successes", "success_rate", "results": [per episode, with "path" when
-    recorded], "sim_s", "wall_s", ...}.
+    recorded], "sim_s", "wall_s", ...}. `protocol`: what the simulated headset speaks (v1, openvr).
     """
     import time
 
@@ -164,8 +193,10 @@ def run_sim(
     record = out_dir is not None
     config = sim_run_config(episodes, seed, operator, out_dir, time_limit_s)
     started = time.perf_counter()
-    with open_sim_station(recipe, seed=seed, operator=operator, rate_hz=rate, cameras=record) as (station, headset):
+    with open_sim_station(recipe, seed=seed, operator=operator, rate_hz=rate, cameras=record,
+                          protocol=protocol) as (station, headset):
         manager = EpisodeManager(station, config, on_event=on_event)
+        headset.terminal = ManagerTerminal(manager)  # an openvr headset works the episode from the terminal
         summary = manager.run()
         sim_s = station.clock.now()
         loop = _loop_figures(station, headset.report().to_dict())

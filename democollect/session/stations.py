@@ -10,26 +10,44 @@ from __future__ import annotations
 
 import sys
 import threading
+from collections.abc import Callable
 from contextlib import ExitStack, contextmanager
 from typing import Iterator
 
 from democollect.core.clock import SimClock, WallClock
 from democollect.core.station import StationCore
-from democollect.link.endpoint import STATION_PORT, StationEndpoint, in_process_link
+from democollect.link.endpoint import STATION_PORT, in_process_link
+from democollect.link.station_link import StationLink
 from democollect.recipes import Recipe
 from democollect.rig import make_rig
+from democollect.robots.five_finger import gripper_from_bends
 
 HEADSET_PHASE = 0.4  # on the sim clock, headset frames arrive this fraction of a control period after a tick
 
 
-@contextmanager
-def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT) -> Iterator[StationCore]:
-    """A ready station core on the wall clock and a bound UDP endpoint; closes everything on exit.
+def openvr_options(recipe: Recipe) -> dict:
+    """The openvr endpoint's options from the recipe: the app's origin, its finger calibration,
+    and the gripper width a hand-tracking frame's finger bends make (the thumb-index pinch)."""
+    max_width = recipe.robot.gripper_max_width
+    return {
+        "origin": tuple(recipe.openvr.origin),
+        "fingers": recipe.openvr.fingers(),
+        "width_from_bends": lambda bends: gripper_from_bends(bends, max_width),
+    }
 
+
+@contextmanager
+def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT,
+                 protocol: str = "auto", on_notice: Callable[[str], None] | None = None) -> Iterator[StationCore]:
+    """A ready station core on the wall clock and a bound UDP link; closes everything on exit.
+
+    `protocol`: what the headset speaks ("auto": told by its first datagram, "v1",
+    "openvr"); `on_notice` hears which one once a headset is heard (link/station_link.py).
     The port is bound first: a port in use fails at once, before hardware is set up.
     """
     with ExitStack() as stack:
-        endpoint = StationEndpoint(host=host, port=port)
+        endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
+                               on_notice=on_notice)
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=seed)
         stack.callback(rig.close)
@@ -38,16 +56,28 @@ def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int
 
 @contextmanager
 def open_sim_station(recipe: Recipe, seed: int = 0, operator: str = "scripted",
-                     rate_hz: float | None = None, cameras: bool = False) -> Iterator[tuple[StationCore, object]]:
+                     rate_hz: float | None = None, cameras: bool = False,
+                     protocol: str = "v1") -> Iterator[tuple[StationCore, object]]:
     """A station core on a sim clock, with a simulated headset on the other end of an in-process link.
 
     Yields (core, headset); the headset's frames are timers of the core's clock, so
     stepping the core runs both. `cameras`: render the recipe's cameras (for recording).
+    `protocol`: what the headset speaks ("v1" or "openvr"; the station detects it). An
+    openvr headset reads the episode from its `terminal`, which the caller sets.
     """
     from democollect.operators.sim_headset import SimulatedHeadset
 
     clock = SimClock()
-    station_end, headset_end = in_process_link(clock=clock.now, time_ns=clock.time_ns)
+    if protocol == "openvr":
+        from democollect.link.datagrams import memory_pipe
+        from democollect.link.openvr_endpoint import OpenVRHeadsetEndpoint
+
+        station_wire, headset_wire = memory_pipe()
+        station_end = StationLink(wire=station_wire, openvr=openvr_options(recipe), clock=clock.now, time_ns=clock.time_ns)
+        headset_end = OpenVRHeadsetEndpoint(station_wire.address, wire=headset_wire, origin=tuple(recipe.openvr.origin),
+                                            fingers=recipe.openvr.fingers(), clock=clock.now)
+    else:
+        station_end, headset_end = in_process_link(clock=clock.now, time_ns=clock.time_ns)
     with ExitStack() as stack:
         stack.callback(station_end.close)
         stack.callback(headset_end.close)
@@ -55,22 +85,24 @@ def open_sim_station(recipe: Recipe, seed: int = 0, operator: str = "scripted",
         stack.callback(rig.close)
         core = StationCore(rig, station_end, clock)
         headset = SimulatedHeadset(recipe, station_end.address, operator=operator, rate_hz=rate_hz, seed=seed,
-                                   jitter=0.0, endpoint=headset_end, clock=clock.now)
+                                   jitter=0.0, endpoint=headset_end, clock=clock.now, protocol=protocol)
         headset.drive_on(clock, start=HEADSET_PHASE / recipe.rates.control_hz)
         yield core, headset
 
 
 @contextmanager
 def sim_headset_thread(recipe: Recipe, station: StationCore, operator: str, seed: int,
-                       rate_hz: float | None = None) -> Iterator[object]:
-    """Run a simulated headset against `station` in a background thread."""
+                       rate_hz: float | None = None, protocol: str = "v1", terminal: object = None) -> Iterator[object]:
+    """Run a simulated headset against `station` in a background thread, speaking `protocol`
+    ("v1" or "openvr"; an openvr headset works the episode through `terminal`)."""
     from democollect.operators.sim_headset import SimulatedHeadset
 
     # The headset thread shares the GIL with the loop: switch often so its frames go out on time.
     previous = sys.getswitchinterval()
     sys.setswitchinterval(0.0005)
     port = station.transport.address[1]
-    headset = SimulatedHeadset(recipe, ("127.0.0.1", port), operator=operator, rate_hz=rate_hz, seed=seed)
+    headset = SimulatedHeadset(recipe, ("127.0.0.1", port), operator=operator, rate_hz=rate_hz, seed=seed,
+                               protocol=protocol, terminal=terminal)  # type: ignore[arg-type]
     thread = threading.Thread(target=headset.run, name="sim-headset", daemon=True)
     thread.start()
     try:

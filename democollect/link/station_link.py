@@ -1,0 +1,247 @@
+"""The station's headset link on one UDP port, whichever protocol the headset speaks.
+
+`StationLink` is the `core.transport.Transport` a live station runs on. With
+`protocol="auto"` (the default) it waits for the first datagram it recognises - v1
+starts with the bytes "DC" 0x01 (docs/protocol.md, part 1); the reference app's text
+starts with "_inventory" (part 2) - and from then on hands every datagram to that
+protocol's endpoint (`StationEndpoint` or `OpenVRStationEndpoint`). A headset of the other
+protocol takes over only after the current one has been silent for `session_takeover_s`,
+as a new v1 session would. Datagrams it cannot place are counted as malformed. With
+`protocol="v1"` or `"openvr"` only that protocol is heard (the other counted malformed,
+and said once).
+
+`on_notice` hears, once each: which protocol a headset speaks when it is first heard (or
+takes over), a headset speaking a protocol the station was told not to, and the
+openvr endpoint's warning when a scene outgrows the app's datagram.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from collections.abc import Callable
+from typing import Any
+
+from democollect.link.codec import MAGIC, VERSION
+from democollect.link.datagrams import Address, DatagramWire, UdpWire
+from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
+from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.openvr_endpoint import OpenVRStationEndpoint
+from democollect.link.stats import LinkStats
+
+PROTOCOLS = ("auto", "v1", "openvr")
+PROTOCOL_NAMES = {"v1": "democollect v1 (binary)", "openvr": "the reference app's text protocol (openvr)"}
+_V1_START = MAGIC + bytes([VERSION])
+
+
+def sniff(datagram: bytes) -> str | None:
+    """The protocol a headset datagram is in ("v1", "openvr"), or None if neither."""
+    if datagram.startswith(_V1_START):
+        return "v1"
+    if datagram.startswith(b"_inventory"):
+        return "openvr"
+    return None
+
+
+class _SniffingWire:
+    """The link's wire as one endpoint sees it: pushed-back datagrams first, and a datagram
+    of the other protocol ends the endpoint's drain when the link switches to it."""
+
+    def __init__(self, wire: DatagramWire, link: "StationLink", protocol: str) -> None:
+        self._wire, self._link, self.protocol = wire, link, protocol
+        self.pending: deque[tuple[bytes, Address]] = deque()
+
+    @property
+    def address(self) -> Address:
+        return self._wire.address
+
+    def fileno(self) -> int:
+        return self._wire.fileno()  # type: ignore[attr-defined]
+
+    def recv(self) -> tuple[bytes, Address] | None:
+        if self.pending:
+            return self.pending.popleft()
+        got = self._wire.recv()
+        if got is not None:
+            kind = sniff(got[0])
+            if kind is not None and kind != self.protocol and self._link._switch_to(kind, got):
+                return None  # the rest goes to the other protocol's endpoint
+        return got
+
+    def send(self, data: bytes, peer: Address) -> None:
+        self._wire.send(data, peer)
+
+    def wait_readable(self, timeout_s: float) -> bool:
+        return bool(self.pending) or self._wire.wait_readable(timeout_s)
+
+    def close(self) -> None:
+        """Nothing: the link closes the wire."""
+
+
+class StationLink:
+    """One port, either protocol (a core.transport.Transport); see the module docstring.
+
+    `openvr` holds OpenVRStationEndpoint's keyword options (origin, fingers,
+    width_from_bends, budget); `v1` StationEndpoint's.
+    """
+
+    def __init__(
+        self,
+        host: str = "0.0.0.0",
+        port: int = STATION_PORT,
+        *,
+        protocol: str = "auto",
+        wire: DatagramWire | None = None,
+        openvr: dict[str, Any] | None = None,
+        v1: dict[str, Any] | None = None,
+        on_notice: Callable[[str], None] | None = None,
+        clock: Callable[[], float] = time.monotonic,
+        time_ns: Callable[[], int] = time.time_ns,
+        session_takeover_s: float = 0.5,
+        rcvbuf: int = 1 << 20,
+    ) -> None:
+        if protocol not in PROTOCOLS:
+            raise ValueError(f"protocol must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
+        if wire is None:
+            try:
+                wire = UdpWire(host, port, rcvbuf=rcvbuf)
+            except OSError as e:
+                raise LinkBindError.from_os_error(e, host, port) from None
+        self._wire = wire
+        self.requested = protocol
+        self.stats = LinkStats()
+        self.on_notice = on_notice
+        self._clock, self._time_ns = clock, time_ns
+        self.session_takeover_s = session_takeover_s
+        self._options = {"v1": dict(v1 or {}), "openvr": dict(openvr or {})}
+        self._active: StationEndpoint | OpenVRStationEndpoint | None = None
+        self._switch: tuple[str, tuple[bytes, Address]] | None = None
+        self._said: set[str] = set()
+        self._heard: str | None = None  # the protocol last announced as heard
+        if protocol != "auto":
+            self._start(protocol, None)
+
+    # --- what the core and the session read ---------------------------------------------
+
+    @property
+    def protocol(self) -> str | None:
+        """The protocol of the current headset ("v1", "openvr"), None before one is heard (auto)."""
+        return self._heard if self._heard is not None else (None if self.requested == "auto" else self.requested)
+
+    @property
+    def address(self) -> Address:
+        """The bound (host, port)."""
+        return self._wire.address
+
+    @property
+    def peer(self) -> Address | None:
+        """The headset updates go to."""
+        return self.stats.peer
+
+    @property
+    def last_receive_time(self) -> float | None:
+        """Clock time of the latest message delivered."""
+        return self.stats.last_receive_time
+
+    @property
+    def endpoint(self) -> StationEndpoint | OpenVRStationEndpoint | None:
+        """The protocol endpoint in use (None before a headset is heard, with auto)."""
+        return self._active
+
+    def fileno(self) -> int:
+        """The socket's descriptor (UDP only)."""
+        return self._wire.fileno()  # type: ignore[attr-defined]
+
+    # --- the Transport ------------------------------------------------------------------
+
+    def poll(self) -> list[HeadsetFrame]:
+        """The frames since the last poll, oldest first (whichever protocol they came in)."""
+        if self._active is None and not self._detect():
+            return []
+        assert self._active is not None
+        frames = self._active.poll()
+        if self._switch is not None:
+            kind, first = self._switch
+            self._switch = None
+            self._start(kind, first)
+            frames += self._active.poll()
+        if frames and self._heard != self._active.protocol:
+            self._heard = self._active.protocol
+            peer = self.stats.peer
+            where = f"{peer[0]}:{peer[1]}" if peer else "?"
+            self._notice(f"headset heard at {where}: it speaks {PROTOCOL_NAMES[self._heard]}")
+        return frames
+
+    def send(self, msg: StationUpdate) -> int:
+        """Send to the headset in its protocol (0 before one is heard)."""
+        return 0 if self._active is None else self._active.send(msg)
+
+    def wait_readable(self, timeout_s: float) -> bool:
+        """Block up to `timeout_s` for input."""
+        if self._switch is not None:
+            return True
+        if self._active is not None:
+            return self._active.wait_readable(timeout_s)
+        return self._wire.wait_readable(timeout_s)
+
+    def close(self) -> None:
+        """Close the socket."""
+        self._wire.close()
+
+    def __enter__(self) -> "StationLink":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- internals ----------------------------------------------------------------------
+
+    def _detect(self) -> bool:
+        """Read until a datagram of a known protocol starts its endpoint; False if none came."""
+        st = self.stats
+        while True:
+            got = self._wire.recv()
+            if got is None:
+                return False
+            kind = sniff(got[0])
+            if kind is not None:
+                self._start(kind, got)
+                return True
+            st.received += 1
+            st.bytes_in += len(got[0])
+            st.malformed += 1
+
+    def _start(self, kind: str, first: tuple[bytes, Address] | None) -> None:
+        wire = _SniffingWire(self._wire, self, kind)
+        if first is not None:
+            wire.pending.append(first)
+        options = dict(self._options[kind])
+        if kind == "v1":
+            self._active = StationEndpoint(wire=wire, stats=self.stats, clock=self._clock, time_ns=self._time_ns,
+                                           session_takeover_s=self.session_takeover_s, **options)
+        else:
+            options.setdefault("on_notice", self._notice)
+            self._active = OpenVRStationEndpoint(wire=wire, stats=self.stats, clock=self._clock,
+                                                 session_takeover_s=self.session_takeover_s, **options)
+
+    def _switch_to(self, kind: str, got: tuple[bytes, Address]) -> bool:
+        """Whether to switch to `kind` for datagram `got` (the endpoint in use drops it otherwise)."""
+        if self.requested != "auto":
+            self._say_once(f"wrong:{kind}", f"a headset at {got[1][0]}:{got[1][1]} speaks {PROTOCOL_NAMES[kind]}, "
+                                            f"but this station was started with --protocol {self.requested}: "
+                                            f"its datagrams are dropped (use --protocol auto)")
+            return False
+        last = self.stats.last_receive_time
+        if last is not None and self._clock() - last < self.session_takeover_s:
+            return False  # the current headset is live: the other one waits (counted malformed)
+        self._switch = (kind, got)
+        return True
+
+    def _say_once(self, key: str, text: str) -> None:
+        if key not in self._said:
+            self._said.add(key)
+            self._notice(text)
+
+    def _notice(self, text: str) -> None:
+        if self.on_notice is not None:
+            self.on_notice(text)
