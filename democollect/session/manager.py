@@ -149,6 +149,7 @@ class EpisodeManager:
             "loop_hz": st.stats.rate_hz(),
             "link": st.link_state.name.lower(),
             "peer": "{}:{}".format(*st.peer) if st.peer else None,
+            "protocol": getattr(st.transport, "protocol", None),
             "paused": st.paused,
             "wall_hits": st.stats.wall_hits,
             "objects": sum(1 for o in st.objects() if o.visible),
@@ -344,5 +345,6 @@ class EpisodeManager:
             "democollect_version": __version__,
             "backend": self.recipe.robot.backend,
             "headset": c.headset,
+            "headset_protocol": str(getattr(self.station.transport, "protocol", None) or "unknown"),
             "start_time_ns": str(self.clock.time_ns()),
         }

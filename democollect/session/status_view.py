@@ -104,7 +104,8 @@ def _episode_text(s: dict) -> str:
 def _line(s: dict) -> str:
     return (
         f"{s.get('task')} episode {_episode_text(s)} [{s.get('state')}] {s.get('elapsed_s', 0):.1f} s, "
-        f"loop {s.get('loop_hz', 0):.0f} Hz, link {s.get('link')}{' (paused)' if s.get('paused') else ''}, "
+        f"loop {s.get('loop_hz', 0):.0f} Hz, link {s.get('link')}{' (paused)' if s.get('paused') else ''}"
+        f"{' ' + str(s.get('protocol')) if s.get('protocol') else ''}, "
         f"wall hits {s.get('wall_hits', 0)}, objects {s.get('objects', 0)}, kept {s.get('kept', 0)}"
     )
 
@@ -121,6 +122,7 @@ def _panel(s: dict, interactive: bool):
     t.add_row("elapsed", f"{s.get('elapsed_s', 0):.1f} s")
     t.add_row("loop rate", f"{s.get('loop_hz', 0):.1f} Hz")
     link = str(s.get("link")) + (f" ({s.get('peer')})" if s.get("peer") else "") + ("  PAUSED" if s.get("paused") else "")
+    link += f"  protocol {s.get('protocol')}" if s.get("protocol") else ""
     t.add_row("link", escape(link))
     t.add_row("wall hits", str(s.get("wall_hits", 0)))
     t.add_row("objects", str(s.get("objects", 0)))
