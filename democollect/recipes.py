@@ -35,10 +35,10 @@ from democollect.errors import DemocollectError
 from democollect.link.openvr_endpoint import REFERENCE_CLOSED_ANGLES, REFERENCE_OPEN_ANGLES, FingerCalibration
 from democollect.link.text_codec import DEFAULT_ORIGIN
 from democollect.resources import recipes_dir
-from democollect.robots.registry import backend_names, backend_settings_models
+from democollect.robots.registry import backend_names, backend_settings_models, hand_kinds, hand_settings_models
 # PoseSpec and the number types are defined beside the robot settings (which may not
 # import this module) and re-exported here.
-from democollect.robots.settings import NonNegative, PoseSpec, Positive, Quat, RobotSettings, Vec3  # noqa: F401
+from democollect.robots.settings import HandSpec, NonNegative, PoseSpec, Positive, Quat, RobotSettings, Vec3  # noqa: F401
 from democollect.robots.settings import StrictModel as _Strict
 
 RECIPES_DIR = recipes_dir()  # the recipes shipped with democollect
@@ -225,6 +225,7 @@ def _by_tag(tag: str, models: Callable[[], tuple[type[BaseModel], ...]], default
 
 RobotSpec = RobotSettings  # the type of Recipe.robot: the settings model of the backend it names
 _Robot = Annotated[SerializeAsAny[RobotSettings], _by_tag("backend", backend_settings_models)]
+_Hand = Annotated[SerializeAsAny[HandSpec], _by_tag("kind", hand_settings_models)]
 
 
 class CameraSpec(_Strict):
@@ -355,6 +356,7 @@ class Recipe(_Strict):
     rates: RatesSpec = RatesSpec()
     episode: EpisodeSpec = EpisodeSpec()
     openvr: OpenVRSpec = OpenVRSpec()
+    hand: _Hand | None = Field(default=None, description="a five-finger hand the finger bends drive (docs/hardware.md)")
     source: str | None = Field(default=None, description="file the recipe was loaded from (filled in by load)")
 
     @model_validator(mode="after")
@@ -413,6 +415,8 @@ def _location(loc: tuple) -> list:
     parts = list(loc)
     if len(parts) >= 2 and parts[0] == "robot" and parts[1] in backend_names():
         del parts[1]
+    elif len(parts) >= 2 and parts[0] == "hand" and parts[1] in hand_kinds():
+        del parts[1]
     elif len(parts) >= 3 and parts[0] == "cameras" and isinstance(parts[1], int) and parts[2] in _CAMERA_KINDS:
         del parts[2]
     return parts
@@ -424,6 +428,8 @@ def _tag_message(parts: list, e: dict) -> tuple[list, str] | None:
         return None
     if parts == ["robot"]:
         field, what, known = "backend", "robot backend", backend_names()
+    elif parts == ["hand"]:
+        field, what, known = "kind", "hand kind", hand_kinds()
     elif len(parts) == 2 and parts[0] == "cameras":
         field, what, known = "kind", "camera kind", camera_kinds()
     else:

@@ -12,8 +12,8 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from democollect.recipes import Recipe, RecipeError, camera_kind
-from democollect.robots.base import RobotBackend
-from democollect.robots.registry import backend_entry, make_backend
+from democollect.robots.base import Hand, RobotBackend
+from democollect.robots.registry import backend_entry, make_backend, make_hand
 from democollect.vision.base import CameraSource, ObjectTracker
 
 
@@ -29,6 +29,7 @@ class Rig:
     success: Callable[[], bool] | None = None
     success_details: Callable[[], list[str]] | None = None  # one line per success condition
     close_hooks: list[Callable[[], None]] = field(default_factory=list)
+    hand: Hand | None = None  # the recipe's `hand:` (finger bends go here), else the backend's own
 
     def reset(self, seed: int) -> None:
         """Put the scene back for a new episode (sim: re-randomise; hardware: nothing)."""
@@ -50,11 +51,25 @@ def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_camer
     entry = backend_entry(recipe.robot.backend)
     if cameras:
         _check_cameras(recipe, entry.simulated)
-    if entry.simulated:
-        return _make_sim_rig(recipe, seed, cameras, lockstep_cameras)
-    backend = make_backend(recipe)
-    # No camera tracker is built for hardware yet: the scene shows the hand only.
-    return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
+    hand = make_hand(recipe.hand) if recipe.hand is not None else None  # first: a port in use fails early
+    try:
+        if entry.simulated:
+            rig = _make_sim_rig(recipe, seed, cameras, lockstep_cameras)  # the sim shows no hand: bends are recorded
+        else:
+            # A backend whose end effector is the five-finger hand drives it (and its gripper) itself.
+            context = {"hand": hand} if hand is not None and recipe.robot.hand == "five_finger" else {}
+            backend = make_backend(recipe, **context)
+            # No camera tracker is built for hardware yet: the scene shows the hand only.
+            rig = Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
+    except BaseException:
+        if hand is not None and hasattr(hand, "close"):
+            hand.close()
+        raise
+    if hand is not None:
+        rig.hand = hand
+        if hasattr(hand, "close"):
+            rig.close_hooks.append(hand.close)
+    return rig
 
 
 def _check_cameras(recipe: Recipe, simulated: bool) -> None:

@@ -11,7 +11,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from democollect.geometry import Pose
-from democollect.link.messages import BUTTON_NAMES, HeadsetFrame, pose_to_dict
+from democollect.link.messages import BUTTON_NAMES, FINGER_NAMES, HeadsetFrame, pose_to_dict
 from democollect.vision.base import ObjectState
 
 
@@ -44,6 +44,12 @@ def robot_command(goal_seq: int, pose: Pose, width: float, outcome: str, *, sim_
     if sim_step is not None:
         out["sim_step"] = int(sim_step)
     return out
+
+
+def hand_command(goal_seq: int, bends: np.ndarray) -> dict[str, Any]:
+    """/hand/command: finger bends sent to the five-finger hand (0 open .. 1 closed), by finger name."""
+    values = [float(b) for b in np.asarray(bends, dtype=float).reshape(-1)]
+    return {"goal_seq": int(goal_seq), "bends": values, "names": list(FINGER_NAMES)}
 
 
 def robot_state(pose: Pose, width: float, q: np.ndarray, dq: np.ndarray, *, sim_step: int | None = None) -> dict[str, Any]:

@@ -213,9 +213,11 @@ class StationCore:
         latest = frames[-1]
         self._headset_known, self._headset_unknown = latest.known_keys, latest.unknown_keys
         self._apply_command(t_ns, latest.seq)
-        hand = getattr(self.rig.backend, "hand", None)
+        hand = self.rig.hand if self.rig.hand is not None else getattr(self.rig.backend, "hand", None)
         if hand is not None and latest.finger_bends is not None and self._accepting_goals and not self._paused:
             hand.set_finger_bends(latest.finger_bends)
+            if tap is not None:
+                tap.hand_command(latest.seq, latest.finger_bends, t_ns)
         received = self.transport.last_receive_time
         if received is not None:
             self.stats.goal_to_command_ns.append(int((self.clock.now() - received) * 1e9))

@@ -57,6 +57,9 @@ class RecordingTap(Protocol):
     def command(self, goal_seq: int, pose: Pose, width: float, safety_state: str, sim_step: int | None, t_ns: int) -> None:
         """A new command went to the arm and gripper (it takes effect from `sim_step` on)."""
 
+    def hand_command(self, goal_seq: int, bends: np.ndarray, t_ns: int) -> None:
+        """Finger bends (thumb .. little, 0 open .. 1 closed) went to the five-finger hand."""
+
     def tick(self, now: float, t_ns: int, robot: RobotSample, objects: list[ObjectState], link_counters: dict) -> None:
         """A control tick: the robot and the objects as sampled."""
 

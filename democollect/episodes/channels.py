@@ -46,6 +46,7 @@ STOP_FIELDS = ("stop_time_ns", "label")
 HEADSET_GOAL = "/headset/goal"
 ROBOT_COMMAND = "/robot/command"
 ROBOT_STATE = "/robot/state"
+HAND_COMMAND = "/hand/command"
 OBJECT_STATES = "/objects/state"
 OBJECT_LIFECYCLE = "/objects/lifecycle"
 SAFETY_DECISION = "/safety/decision"
@@ -61,6 +62,7 @@ TOPIC_SCHEMAS: dict[str, str] = {
     HEADSET_GOAL: "democollect.HeadsetGoal",
     ROBOT_COMMAND: "democollect.RobotCommand",
     ROBOT_STATE: "democollect.RobotState",
+    HAND_COMMAND: "democollect.HandCommand",
     OBJECT_STATES: "democollect.ObjectStates",
     OBJECT_LIFECYCLE: "democollect.ObjectLifecycle",
     SAFETY_DECISION: "democollect.SafetyDecision",

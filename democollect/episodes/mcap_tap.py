@@ -67,6 +67,10 @@ class McapTap:
         """/robot/command."""
         self.sink.log(ch.ROBOT_COMMAND, streams.robot_command(goal_seq, pose, width, safety_state, sim_step=sim_step), t_ns)
 
+    def hand_command(self, goal_seq: int, bends, t_ns: int) -> None:  # type: ignore[no-untyped-def]
+        """/hand/command."""
+        self.sink.log(ch.HAND_COMMAND, streams.hand_command(goal_seq, bends), t_ns)
+
     def tick(self, now: float, t_ns: int, robot: RobotSample, objects: list[ObjectState], link_counters: dict) -> None:
         """/robot/state, /objects/state, lifecycle changes; /tf, /scene, cameras and link stats when due."""
         self.sink.log(ch.ROBOT_STATE, streams.robot_state(robot.ee_pose, robot.gripper_width, robot.joint_positions,

@@ -18,7 +18,14 @@ from typing import Any
 import cv2
 import numpy as np
 
-from democollect.episodes.channels import EPISODE_EVENT, OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, camera_image_topic
+from democollect.episodes.channels import (
+    EPISODE_EVENT,
+    HAND_COMMAND,
+    OBJECT_STATES,
+    ROBOT_COMMAND,
+    ROBOT_STATE,
+    camera_image_topic,
+)
 from democollect.episodes.foxglove import image_data
 from democollect.episodes.reader import Episode
 from democollect.export.features import ACTION_NAMES, PER_OBJECT, CameraShape, ExportLayout
@@ -62,7 +69,7 @@ class EpisodeFrames:
 
     times_ns: np.ndarray
     state: np.ndarray  # (n, 8 + joints) float32
-    action: np.ndarray  # (n, 8) float32
+    action: np.ndarray  # (n, 8) float32; (n, 13) with a hand
     environment: np.ndarray  # (n, 8 * objects) float32
     image_index: dict[str, np.ndarray]  # camera -> (n,) index into that camera's messages
     stale: dict[str, np.ndarray]  # stream -> (n,) bool
@@ -350,6 +357,8 @@ def episode_frames(
     action = cmd[np.maximum(held.index, 0)].copy()
     action[:, 3:7] = continuous_quats(action[:, 3:7], cmd[max(int(held.index[0]), 0), 3:7])
     stale["action"] = held.stale & ~(_pause_mask(episode, grid) & (held.index >= 0))
+    if layout.hand:
+        action = np.hstack([action, _hand_columns(episode, grid, dropped)])
 
     environment = np.zeros((grid.size, PER_OBJECT * len(layout.object_keys)))
     if layout.object_keys:
@@ -382,6 +391,30 @@ def episode_frames(
         dropped={k: v for k, v in dropped.items() if v},
         _images=images,
     )
+
+
+def _hand_columns(episode: Episode, grid: np.ndarray, dropped: Counter) -> np.ndarray:
+    """(n, 5) finger bends in force at each frame (sample and hold); 0 (open) before the first."""
+    times, rows = [], []
+    for t, m in episode.topic(HAND_COMMAND):
+        try:
+            b = [float(v) for v in m["bends"]]
+        except (KeyError, TypeError, ValueError):
+            b = []
+        if len(b) != 5 or not all(map(math.isfinite, b)):
+            dropped[HAND_COMMAND] += 1
+            continue
+        times.append(int(t))
+        rows.append(b)
+    out = np.zeros((grid.size, 5))
+    if not times:
+        return out
+    order = np.argsort(np.asarray(times, dtype=np.int64), kind="stable")
+    t_sorted = np.asarray(times, dtype=np.int64)[order]
+    values = np.asarray(rows, dtype=float)[order]
+    idx = np.searchsorted(t_sorted, grid, side="right") - 1
+    out[idx >= 0] = values[idx[idx >= 0]]
+    return out
 
 
 def _object_columns(

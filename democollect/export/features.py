@@ -6,7 +6,9 @@ The layout (docs/export.md has the table):
   qz, qw, gripper width, joint positions 1..n — all measured (`/robot/state`); n is the
   joint count of the recipe's backend (its registered settings), 7 for the Panda (15 values);
 - `action` (8): goal end-effector position, orientation, goal gripper width — the
-  command in force (`/robot/command`, after safety);
+  command in force (`/robot/command`, after safety); with a five-finger hand in the recipe
+  (`hand:`, or `robot.hand: five_finger`) 5 more: the finger bends in force
+  (`/hand/command`), `hand.thumb` .. `hand.little`, 0 open .. 1 closed;
 - `observation.environment_state` (8 per object): for each of the recipe's objects, in
   recipe order, its pose x, y, z, qx, qy, qz, qw and a visible flag (1.0 / 0.0);
 - `observation.images.<camera>`: video (height, width, 3) for each recorded camera.
@@ -33,6 +35,13 @@ def state_names(n_joints: int) -> tuple[str, ...]:
 
 STATE_NAMES: tuple[str, ...] = state_names(7)  # a 7-joint arm's (the Panda backends')
 ACTION_NAMES: tuple[str, ...] = (*(f"ee.{n}" for n in POSE_NAMES), "gripper.width")
+FINGERS: tuple[str, ...] = ("thumb", "index", "middle", "ring", "little")  # link.messages.FINGER_NAMES' order
+HAND_ACTION_NAMES: tuple[str, ...] = tuple(f"hand.{f}" for f in FINGERS)
+
+
+def recipe_has_hand(recipe: Recipe) -> bool:
+    """Whether the recipe's finger bends drive a five-finger hand (then the action has them)."""
+    return recipe.hand is not None or recipe.robot.hand == "five_finger"
 PER_OBJECT = len(POSE_NAMES) + 1  # pose + visible flag
 
 
@@ -63,11 +72,18 @@ class ExportLayout:
     cameras: tuple[CameraShape, ...]
     robot_type: str
     n_joints: int  # joint positions in observation.state
+    hand: bool = False  # five finger bends in the action
 
     @classmethod
     def from_recipe(cls, recipe: Recipe, cameras: list[CameraShape] | tuple[CameraShape, ...] = ()) -> "ExportLayout":
         """The layout of a recipe's episodes, with the cameras found in the recordings; joints from its backend."""
-        return cls(tuple(recipe.object_keys), tuple(cameras), recipe.robot.robot_type, recipe.robot.n_joints)
+        return cls(tuple(recipe.object_keys), tuple(cameras), recipe.robot.robot_type, recipe.robot.n_joints,
+                   recipe_has_hand(recipe))
+
+    @property
+    def action_names(self) -> tuple[str, ...]:
+        """Names of action."""
+        return ACTION_NAMES + (HAND_ACTION_NAMES if self.hand else ())
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -83,7 +99,7 @@ class ExportLayout:
         """The `features` dict for LeRobotDataset.create."""
         out: dict[str, dict] = {
             STATE: {"dtype": "float32", "shape": (len(self.state_names),), "names": list(self.state_names)},
-            ACTION: {"dtype": "float32", "shape": (len(ACTION_NAMES),), "names": list(ACTION_NAMES)},
+            ACTION: {"dtype": "float32", "shape": (len(self.action_names),), "names": list(self.action_names)},
         }
         if self.object_keys:
             env = self.environment_names
@@ -99,4 +115,5 @@ class ExportLayout:
     def describe(self) -> str:
         """Short text for error messages: objects and cameras."""
         cams = ", ".join(f"{c.name} {c.width}x{c.height}" for c in self.cameras) or "none"
-        return f"robot {self.robot_type} ({self.n_joints} joints), objects [{', '.join(self.object_keys)}], cameras [{cams}]"
+        hand = ", five-finger hand" if self.hand else ""
+        return f"robot {self.robot_type} ({self.n_joints} joints{hand}), objects [{', '.join(self.object_keys)}], cameras [{cams}]"

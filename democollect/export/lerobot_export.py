@@ -25,7 +25,14 @@ from pathlib import Path
 from typing import Any
 
 from democollect.errors import DemocollectError
-from democollect.episodes.channels import EPISODE_EVENT, OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, camera_image_topic
+from democollect.episodes.channels import (
+    EPISODE_EVENT,
+    HAND_COMMAND,
+    OBJECT_STATES,
+    ROBOT_COMMAND,
+    ROBOT_STATE,
+    camera_image_topic,
+)
 from democollect.episodes.reader import Episode, NotRecordingError, UnfinishedRecordingError, read_metadata
 from democollect.export.episode_frames import (
     EpisodeFrames,
@@ -412,7 +419,7 @@ def _export_one(
         dataset.fps = _check_fps(recipe.rates.record_fps, f"{path}: the recipe's rates.record_fps")
     with _unreadable_is_skipped():
         cams = sorted(t for t in recorded_topics(path) if t.startswith("/camera/") and t.endswith("/image"))
-        episode = read_topics(path, [ROBOT_STATE, ROBOT_COMMAND, OBJECT_STATES, EPISODE_EVENT, *cams])
+        episode = read_topics(path, [ROBOT_STATE, ROBOT_COMMAND, HAND_COMMAND, OBJECT_STATES, EPISODE_EVENT, *cams])
     try:
         layout = _layout_of(episode, recipe)
         if dataset.layout is not None and layout != dataset.layout:

@@ -21,11 +21,12 @@ from dataclasses import dataclass
 from typing import Any, get_args
 
 from democollect.errors import DemocollectError
-from democollect.robots.base import RobotBackend
-from democollect.robots.settings import RobotSettings
+from democollect.robots.base import Hand, RobotBackend
+from democollect.robots.settings import HandSpec, RobotSettings
 
-# Modules that register a built-in backend when imported (all inside democollect.robots).
-_BUILTIN = ("democollect.robots.settings_sim_panda", "democollect.robots.settings_frankapy")
+# Modules that register a built-in backend or hand when imported (all inside democollect.robots).
+_BUILTIN = ("democollect.robots.settings_sim_panda", "democollect.robots.settings_frankapy",
+            "democollect.robots.settings_pi_hand")
 
 BackendFactory = Callable[..., RobotBackend]
 
@@ -45,6 +46,7 @@ class BackendEntry:
 
 
 _BACKENDS: dict[str, BackendEntry] = {}
+_HANDS: dict[str, tuple[type[HandSpec], Callable[..., Hand]]] = {}
 _loaded = False
 
 
@@ -110,3 +112,41 @@ def make_backend(recipe: Any, **context: Any) -> RobotBackend:
     """
     settings = recipe if isinstance(recipe, RobotSettings) else recipe.robot
     return backend_entry(settings.backend).factory(settings, **context)
+
+
+# --- five-finger hands (a recipe's `hand:` section) ----------------------------------
+
+
+def register_hand(kind: str, settings_model: type[HandSpec], factory: Callable[..., Hand]) -> None:
+    """Register a hand `kind`: its settings model (`kind: Literal[kind]`) and factory(settings) -> Hand."""
+    if not (isinstance(settings_model, type) and issubclass(settings_model, HandSpec)):
+        raise TypeError(f"hand {kind!r}: the settings model must subclass HandSpec, got {settings_model!r}")
+    field = settings_model.model_fields.get("kind")
+    if field is None or get_args(field.annotation) != (kind,):
+        raise ValueError(f"hand {kind!r}: {settings_model.__name__}.kind must be Literal[{kind!r}]")
+    old = _HANDS.get(kind)
+    if old is not None and old[0] is not settings_model:
+        raise ValueError(f"hand {kind!r} is already registered (by {old[0].__name__})")
+    _HANDS[kind] = (settings_model, factory)
+
+
+def hand_kinds() -> list[str]:
+    """The registered hand kinds, sorted."""
+    _load_builtin()
+    return sorted(_HANDS)
+
+
+def hand_settings_models() -> tuple[type[HandSpec], ...]:
+    """The settings model of every registered hand kind (what a recipe's `hand:` validates against)."""
+    _load_builtin()
+    return tuple(_HANDS[k][0] for k in sorted(_HANDS))
+
+
+def make_hand(spec: HandSpec, **context: Any) -> Hand:
+    """Build the hand a recipe's `hand:` section describes."""
+    _load_builtin()
+    try:
+        _model, factory = _HANDS[spec.kind]
+    except KeyError:
+        raise UnknownBackend(f"unknown hand kind {spec.kind!r} (registered: {', '.join(hand_kinds())})") from None
+    return factory(spec, **context)

@@ -115,3 +115,10 @@ class RobotSettings(StrictModel):
     def joint_limits(self) -> np.ndarray:
         """(n_joints, 2) lower and upper position limits (rad)."""
         return np.array([[j.lower, j.upper] for j in self.JOINTS], dtype=float).reshape(-1, 2)
+
+
+class HandSpec(StrictModel):
+    """A recipe's `hand:` section: a five-finger hand the headset's finger bends drive, of a
+    registered `kind` (robots/registry.py: `register_hand`); a kind subclasses it."""
+
+    kind: str
