@@ -53,6 +53,15 @@ _OUTCOME_FEEDBACK: dict[Outcome, tuple[GoalStatus, BlockReason]] = {
     Outcome.HELD_LINK_LOST: (GoalStatus.BLOCKED, BlockReason.LINK),
     Outcome.HELD_PAUSED: (GoalStatus.BLOCKED, BlockReason.PAUSED),
 }
+
+
+def goal_feedback_for(d: SafetyDecision) -> tuple[GoalStatus, BlockReason]:
+    """The goal status and block reason the headset is told for a safety decision (docs/protocol.md, section 7)."""
+    if d.outcome == Outcome.REENGAGED and d.wall_outcome in _OUTCOME_FEEDBACK:
+        return _OUTCOME_FEEDBACK[d.wall_outcome]  # re-engaged, but the walls had their say
+    return _OUTCOME_FEEDBACK.get(d.outcome, (GoalStatus.BLOCKED, BlockReason.OTHER))
+
+
 APPLIED_OUTCOMES = frozenset({Outcome.ACCEPTED, Outcome.REENGAGED, Outcome.LIMITED, Outcome.CLAMPED})
 
 
@@ -190,7 +199,9 @@ class StationCore:
             self._send_update(now)
         if now >= self._next_control:
             self._control_tick(now)
-        if now - self._last_update_sent >= self._scene_dt:
+        # the same sum as the wake time above: on a sim clock that wakes exactly then, a
+        # difference (now - last >= dt) can round below dt and the loop would never move on
+        if now >= self._last_update_sent + self._scene_dt:
             self._send_update(now)
 
     def _handle_frames(self, frames: list[HeadsetFrame], now: float) -> None:
@@ -227,7 +238,7 @@ class StationCore:
             self.stats.goals_applied += 1
         if d.violated_walls:
             self.stats.wall_hits += 1
-        status, reason = _OUTCOME_FEEDBACK.get(d.outcome, (GoalStatus.BLOCKED, BlockReason.OTHER))
+        status, reason = goal_feedback_for(d)
         self._feedback = GoalFeedback(status, reason, d.reason[:200], seq, sent_ns)
         if self._tap is not None:
             self._tap.decision(d, t_ns)
@@ -333,6 +344,7 @@ class StationCore:
             self._session_id = frame.session_id
             self._last_buttons = None
             self._headset_known, self._headset_unknown = [], []
+            self._feedback = GoalFeedback()  # a new session must not see the old one's goal seq and send time
             if self._tap is not None:
                 self._tap.link_event(event, self._peer_text(), f"session {frame.session_id}", t_ns)
         if self._link_state != LinkState.LIVE:

@@ -107,6 +107,7 @@ class SafetyDecision:
     state: FilterState = FilterState.ENGAGED  # filter state after the decision
     target_pose: Pose | None = None  # the goal the command now heads for (after clamping)
     target_width: float | None = None
+    wall_outcome: Outcome | None = None  # a re-engage: what the walls did with its goal (ACCEPTED, CLAMPED, REJECTED_WALL)
 
     def to_dict(self) -> dict:
         """The /safety/decision message (schemas/mcap/democollect.SafetyDecision.json).
@@ -244,6 +245,7 @@ class SafetyFilter:
         self.deadman.feed(now_s)
 
         chk: WallCheck | None = None
+        wall_outcome: str | None = None
         if self._state == FilterState.PAUSED:
             outcome, reason = Outcome.HELD_PAUSED, "paused: goal ignored"
         elif self._state in (FilterState.WAITING_REENGAGE, FilterState.LINK_LOST):
@@ -289,7 +291,10 @@ class SafetyFilter:
             reason = "speed limits: the command is behind the goal"
         if chk is None:
             chk = self.guard.check_config(g)
-        return self._decision(now_s, outcome, prefix + reason, g, chk, goal, raw_width)
+        decision = self._decision(now_s, outcome, prefix + reason, g, chk, goal, raw_width)
+        if outcome == Outcome.REENGAGED:
+            decision.wall_outcome = Outcome.CLAMPED if blocked is not None and wall_outcome == Outcome.ACCEPTED else wall_outcome
+        return decision
 
     def tick(self, now_s: float) -> SafetyDecision | None:
         """Continue the rate-limited approach; fire the deadman. A decision when something was decided."""
