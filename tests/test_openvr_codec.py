@@ -198,3 +198,25 @@ def test_a_new_headset_session_does_not_get_the_old_sessions_goal_echoed() -> No
         assert first.goal.seq == 0 and first.goal.sent_ns == 0
     finally:
         rig.close()
+
+
+def _doc_example(marker: str) -> bytes:
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parent.parent / "docs" / "protocol.md").read_text()
+    block = text.split(f"<!-- {marker} -->", 1)[1].split("```text\n", 1)[1].split("\n```", 1)[0]
+    return block.replace("\\t", "\t").replace("\\n", "\n").encode()
+
+
+def test_the_examples_in_docs_protocol_md_are_what_the_codec_writes() -> None:
+    down = [1.0, 0.0, 0.0, 0.0]
+    app = AppFrame(Pose([0.55, 0.0, 0.25], down), ["block_1", "target_1"], ["block_2"], half_width=0.02)
+    assert _doc_example("openvr-headset-example") == encode_headset_text(app)
+    m = StationUpdate(
+        hand_pose=Pose([0.55, 0.0, 0.25], down), gripper_width=0.08,
+        objects=[ObjectUpdate("block_1", Pose([0.5, 0.12, 0.02], [0, 0, 0.258819, 0.965926]), np.array([0.05, 0, 0]), np.zeros(3)),
+                 ObjectUpdate("target_1", Pose([0.68, 0, 0.02]))],
+        creates=[ObjectCreate("block_1", ObjectDescriptor("block", (0.04, 0.04, 0.04), (0.85, 0.1, 0.1, 1.0)))],
+        deletes=["block_9"],
+    )
+    assert _doc_example("openvr-station-example") == encode_station_update_text(m, 7)
