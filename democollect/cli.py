@@ -97,13 +97,15 @@ def main() -> None:
 @click.option("--rate", "rate_hz", default=None, type=float, help="operator rate (Hz); default the recipe's headset rate")
 @click.option("--out", "out_dir", default=None, type=click.Path(file_okay=False, path_type=Path),
               help="also record each episode to OUT/<task>/ (sim-time MCAP files, as `record` writes)")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="what the simulated headset speaks (openvr: the reference app's text protocol)")
 @click.option("--json", "as_json", is_flag=True, help="print one JSON object")
 def sim_cmd(recipe: Recipe, operator: str, episodes: int, seed: int, rate_hz: float | None, out_dir: Path | None,
-            as_json: bool) -> None:
+            protocol: str, as_json: bool) -> None:
     """Run a simulated operator on the sim: the station core on the sim clock, as fast as possible."""
     from democollect.session import run_sim
 
-    result = run_sim(recipe, operator, episodes, seed, rate_hz=rate_hz, out_dir=out_dir)
+    result = run_sim(recipe, operator, episodes, seed, rate_hz=rate_hz, out_dir=out_dir, protocol=protocol)
     if as_json:
         _echo_json(result)
         return

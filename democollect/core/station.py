@@ -223,9 +223,12 @@ class StationCore:
             self._on_decision(decision, frame.seq, frame.sent_ns, t_ns)
         latest = frames[-1]
         self._headset_known, self._headset_unknown = latest.known_keys, latest.unknown_keys
-        self._apply_command(t_ns, latest.seq)
         hand = self.rig.hand if self.rig.hand is not None else getattr(self.rig.backend, "hand", None)
-        if hand is not None and latest.finger_bends is not None and self._accepting_goals and not self._paused:
+        bends = hand is not None and latest.finger_bends is not None and self._accepting_goals and not self._paused
+        # A gripper that is this very hand (robots.five_finger.HandGripper) must not first close
+        # every finger to the width and then take the bends: the bends drive it alone.
+        self._apply_command(t_ns, latest.seq, gripper=not (bends and getattr(self.rig.backend.gripper, "hand", None) is hand))
+        if bends:
             hand.set_finger_bends(latest.finger_bends)
             if tap is not None:
                 tap.hand_command(latest.seq, latest.finger_bends, t_ns)
@@ -243,13 +246,14 @@ class StationCore:
         if self._tap is not None:
             self._tap.decision(d, t_ns)
 
-    def _apply_command(self, t_ns: int, seq: int) -> None:
+    def _apply_command(self, t_ns: int, seq: int, gripper: bool = True) -> None:
         pose, width = self.safety.command
         if self._sent_command is not None and self._sent_command[0] is pose and self._sent_command[1] == width:
             return
         backend = self.rig.backend
         backend.arm.go_to_pose(pose)
-        backend.gripper.goto_gripper(width)
+        if gripper:
+            backend.gripper.goto_gripper(width)
         self._sent_command = (pose, width)
         if self._tap is not None:
             self._tap.command(seq, pose, width, self.safety.state, self._sim_step(), t_ns)

@@ -11,7 +11,10 @@ from __future__ import annotations
 import socket
 import threading
 from collections import deque
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
+
+if TYPE_CHECKING:
+    from democollect.link.stats import LinkStats
 
 Address = tuple[str, int]
 BROADCAST = "255.255.255.255"
@@ -36,6 +39,50 @@ class DatagramWire(Protocol):
 
     def close(self) -> None:
         """Release the wire."""
+
+
+class OnWire:
+    """What every endpoint on a wire has: its address, its peer and liveness (from `self.stats`,
+    a LinkStats), the socket's descriptor, waiting, closing. Subclasses set `_wire` and `stats`."""
+
+    _wire: DatagramWire
+    stats: "LinkStats"
+
+    @property
+    def address(self) -> Address:
+        """The bound (host, port); the port is the real one when 0 was asked for."""
+        return self._wire.address
+
+    @property
+    def peer(self) -> Address | None:
+        """Where `send` goes (None: nobody heard yet)."""
+        return self.stats.peer
+
+    @property
+    def last_receive_time(self) -> float | None:
+        """Clock time of the latest delivered message (None: none yet)."""
+        return self.stats.last_receive_time
+
+    def fileno(self) -> int:
+        """The socket's descriptor, for select()/selectors (UDP wires only)."""
+        fileno = getattr(self._wire, "fileno", None)
+        if fileno is None:
+            raise TypeError(f"a {type(self._wire).__name__} has no file descriptor: use wait_readable")
+        return fileno()
+
+    def wait_readable(self, timeout_s: float) -> bool:
+        """Block up to `timeout_s` for a datagram; True when one is pending."""
+        return self._wire.wait_readable(timeout_s)
+
+    def close(self) -> None:
+        """Close the wire (the socket)."""
+        self._wire.close()
+
+    def __enter__(self):  # type: ignore[no-untyped-def]
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 class UdpWire:

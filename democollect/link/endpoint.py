@@ -24,7 +24,7 @@ from typing import ClassVar, Generic, TypeVar
 
 from democollect.errors import DemocollectError
 from democollect.link.codec import TYPE_HEADSET_FRAME, TYPE_STATION_UPDATE, encode_datagrams
-from democollect.link.datagrams import BROADCAST, Address, DatagramWire, UdpWire, memory_pipe
+from democollect.link.datagrams import BROADCAST, Address, DatagramWire, OnWire, UdpWire, memory_pipe
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.receiver import Receiver
@@ -61,7 +61,7 @@ def new_session_id() -> int:
     return secrets.randbits(32) or 1
 
 
-class LinkEndpoint(Generic[In, Out]):
+class LinkEndpoint(OnWire, Generic[In, Out]):
     """One side of the link: a datagram wire (a bound UDP socket by default) plus the receive path.
 
     Keyword options: `peer` - where to send before anything is received (None: nowhere);
@@ -124,38 +124,12 @@ class LinkEndpoint(Generic[In, Out]):
                 raise LinkBindError.from_os_error(e, host, port) from None
         self._wire = wire
 
-    # ------------------------------------------------------------ properties
-
-    @property
-    def address(self) -> Address:
-        """The bound (host, port); the port is the real one when 0 was asked for."""
-        return self._wire.address
-
-    @property
-    def peer(self) -> Address | None:
-        """Where `send` goes (None: nobody heard yet)."""
-        return self.stats.peer
-
-    @property
-    def last_receive_time(self) -> float | None:
-        """`clock()` time of the latest delivered message (None: none yet)."""
-        return self.stats.last_receive_time
+    # ------------------------------------------------------------ properties (the rest: OnWire)
 
     @property
     def peer_session(self) -> int | None:
         """The peer's current session id."""
         return self._receiver.session_id
-
-    def fileno(self) -> int:
-        """The socket's descriptor, for select()/selectors (UDP wires only)."""
-        fileno = getattr(self._wire, "fileno", None)
-        if fileno is None:
-            raise TypeError(f"a {type(self._wire).__name__} has no file descriptor: use wait_readable")
-        return fileno()
-
-    def wait_readable(self, timeout_s: float) -> bool:
-        """Block up to `timeout_s` for a datagram; True when one is pending."""
-        return self._wire.wait_readable(timeout_s)
 
     # ------------------------------------------------------------ receive
 
@@ -211,19 +185,6 @@ class LinkEndpoint(Generic[In, Out]):
             st.messages_sent += 1
         st.bytes_out += total
         return total
-
-    # ------------------------------------------------------------ lifetime
-
-    def close(self) -> None:
-        """Close the wire (the socket)."""
-        self._wire.close()
-
-    def __enter__(self) -> "LinkEndpoint[In, Out]":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
 
 class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
     """The station's side: receives HeadsetFrames, sends StationUpdates to the learned headset."""

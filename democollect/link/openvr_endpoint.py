@@ -16,13 +16,13 @@ finger angles (rad) become bends 0 (open) .. 1 (closed) by the recipe's calibrat
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
 from democollect.link.codec import CodecError
-from democollect.link.datagrams import Address, DatagramWire, UdpWire
+from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
 from democollect.link.endpoint import new_session_id
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.scene_packer import ScenePacker
@@ -68,8 +68,8 @@ class FingerCalibration:
         return o + np.clip(np.asarray(bends, float), 0.0, 1.0) * (c - o)
 
 
-class _TextEndpoint:
-    """What both sides share: the wire, the stats, where to send."""
+class _TextEndpoint(OnWire):
+    """What both sides share: the wire, the stats, counting what arrives and what is sent."""
 
     protocol = PROTOCOL
 
@@ -78,28 +78,16 @@ class _TextEndpoint:
         self.stats = stats if stats is not None else LinkStats()
         self._clock = clock
 
-    @property
-    def address(self) -> Address:
-        """This side's bound (host, port)."""
-        return self._wire.address
-
-    @property
-    def peer(self) -> Address | None:
-        """Where `send` goes (None: nobody heard yet)."""
-        return self.stats.peer
-
-    @property
-    def last_receive_time(self) -> float | None:
-        """Clock time of the latest message delivered."""
-        return self.stats.last_receive_time
-
-    def fileno(self) -> int:
-        """The socket's descriptor (UDP wires only)."""
-        return self._wire.fileno()  # type: ignore[attr-defined]
-
-    def wait_readable(self, timeout_s: float) -> bool:
-        """Block up to `timeout_s` for a datagram."""
-        return self._wire.wait_readable(timeout_s)
+    def _datagrams(self, max_datagrams: int) -> Iterator[tuple[bytes, Address]]:
+        """The pending datagrams (at most `max_datagrams`), each counted as received."""
+        st = self.stats
+        for _ in range(max_datagrams):
+            got = self._wire.recv()
+            if got is None:
+                return
+            st.received += 1
+            st.bytes_in += len(got[0])
+            yield got
 
     def _send_datagram(self, data: bytes) -> int:
         peer, st = self.stats.peer, self.stats
@@ -114,16 +102,6 @@ class _TextEndpoint:
         st.messages_sent += 1
         st.bytes_out += len(data)
         return len(data)
-
-    def close(self) -> None:
-        """Close the wire."""
-        self._wire.close()
-
-    def __enter__(self):  # type: ignore[no-untyped-def]
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 class OpenVRStationEndpoint(_TextEndpoint):
@@ -169,13 +147,7 @@ class OpenVRStationEndpoint(_TextEndpoint):
         """The frames of every pending datagram, oldest first; bad ones counted, never raised."""
         out: list[HeadsetFrame] = []
         st, now = self.stats, self._clock()
-        for _ in range(max_datagrams):
-            got = self._wire.recv()
-            if got is None:
-                break
-            data, addr = got
-            st.received += 1
-            st.bytes_in += len(data)
+        for data, addr in self._datagrams(max_datagrams):
             try:
                 app = decode_headset_text(data, self.origin)
             except CodecError:
@@ -278,13 +250,7 @@ class OpenVRHeadsetEndpoint(_TextEndpoint):
         """The station's updates since the last poll (seq = the message index)."""
         out: list[StationUpdate] = []
         st, now = self.stats, self._clock()
-        for _ in range(max_datagrams):
-            got = self._wire.recv()
-            if got is None:
-                break
-            data, addr = got
-            st.received += 1
-            st.bytes_in += len(data)
+        for data, addr in self._datagrams(max_datagrams):
             try:
                 index, msg = decode_station_update_text(data, self.origin)
             except CodecError:

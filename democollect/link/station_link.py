@@ -23,7 +23,7 @@ from collections.abc import Callable
 from typing import Any
 
 from democollect.link.codec import MAGIC, VERSION
-from democollect.link.datagrams import Address, DatagramWire, UdpWire
+from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
 from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.openvr_endpoint import OpenVRStationEndpoint
@@ -78,7 +78,7 @@ class _SniffingWire:
         """Nothing: the link closes the wire."""
 
 
-class StationLink:
+class StationLink(OnWire):
     """One port, either protocol (a core.transport.Transport); see the module docstring.
 
     `openvr` holds OpenVRStationEndpoint's keyword options (origin, fingers,
@@ -129,28 +129,9 @@ class StationLink:
         return self._heard if self._heard is not None else (None if self.requested == "auto" else self.requested)
 
     @property
-    def address(self) -> Address:
-        """The bound (host, port)."""
-        return self._wire.address
-
-    @property
-    def peer(self) -> Address | None:
-        """The headset updates go to."""
-        return self.stats.peer
-
-    @property
-    def last_receive_time(self) -> float | None:
-        """Clock time of the latest message delivered."""
-        return self.stats.last_receive_time
-
-    @property
     def endpoint(self) -> StationEndpoint | OpenVRStationEndpoint | None:
         """The protocol endpoint in use (None before a headset is heard, with auto)."""
         return self._active
-
-    def fileno(self) -> int:
-        """The socket's descriptor (UDP only)."""
-        return self._wire.fileno()  # type: ignore[attr-defined]
 
     # --- the Transport ------------------------------------------------------------------
 
@@ -183,16 +164,6 @@ class StationLink:
         if self._active is not None:
             return self._active.wait_readable(timeout_s)
         return self._wire.wait_readable(timeout_s)
-
-    def close(self) -> None:
-        """Close the socket."""
-        self._wire.close()
-
-    def __enter__(self) -> "StationLink":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
     # --- internals ----------------------------------------------------------------------
 
