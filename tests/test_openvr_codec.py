@@ -220,3 +220,11 @@ def test_the_examples_in_docs_protocol_md_are_what_the_codec_writes() -> None:
         deletes=["block_9"],
     )
     assert _doc_example("openvr-station-example") == encode_station_update_text(m, 7)
+
+
+def test_the_station_names_every_address_it_listens_on() -> None:
+    from democollect.link.addresses import listening_addresses
+
+    assert listening_addresses("192.168.7.7") == ["192.168.7.7"]
+    every = listening_addresses("0.0.0.0")
+    assert "127.0.0.1" in every and every[-1].startswith("127.")  # loopback last: point a headset at the others
