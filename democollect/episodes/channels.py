@@ -38,6 +38,7 @@ START_FIELDS = (
     "democollect_version",
     "backend",
     "headset",
+    "headset_protocol",  # v1 or openvr (what the headset spoke when the episode started)
     "start_time_ns",
 )
 # ... and only at close (written with the start fields in a final record).
