@@ -57,7 +57,7 @@ class McapTap:
 
     def goal(self, frame: HeadsetFrame, t_ns: int) -> None:
         """/headset/goal, with the headset's own send time as publish time."""
-        self.sink.log(ch.HEADSET_GOAL, streams.headset_goal(frame), t_ns, frame.sent_ns)
+        self.sink.log(ch.HEADSET_GOAL, streams.headset_goal(frame), t_ns, frame.sent_ns or None)  # 0: no sender time (openvr)
 
     def decision(self, decision: SafetyDecision, t_ns: int) -> None:
         """/safety/decision."""
