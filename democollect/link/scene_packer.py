@@ -19,8 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from democollect.link.messages import StationUpdate
-from democollect.link.text_codec import MAX_DATAGRAM, create_line, hand_line, key_ok, object_lines
+from democollect.link.messages import ObjectCreate, ObjectDescriptor, StationUpdate
+from democollect.link.text_codec import MAX_DATAGRAM, create_line, hand_line, key_ok, object_line_maker
 
 NEAR_HAND_M = 0.3  # an object this close to the hand is updated first
 MOVING_M_S = 0.01  # ... and one moving faster than this (m/s) ...
@@ -48,6 +48,8 @@ class ScenePacker:
         self.budget = int(budget)
         self._last_sent: dict[str, int] = {}
         self._messages = 0
+        self._line_bytes = 0.0  # bytes an object took in the last message (an estimate of the next)
+        self._creates: dict[str, tuple[ObjectDescriptor, str]] = {}
         self.split_messages = 0  # messages that left something out
 
     def pack(self, index: int, m: StationUpdate, rows: np.ndarray) -> Packed:
@@ -56,19 +58,24 @@ class ScenePacker:
         rows = rows + 0.0  # no -0.0 on the wire
         head = str(int(index))
         hand = hand_line(rows[0], m.gripper_width)
-        creates = {c.key: create_line(c) for c in m.creates if key_ok(c.key)}
+        creates = {c.key: c for c in m.creates if key_ok(c.key)}
         objects = [(i, o.key) for i, o in enumerate(m.objects, 1) if key_ok(o.key)]
         keys = [k for _, k in objects]
         obj_rows = rows[[i for i, _ in objects]] if objects else np.zeros((0, 13))
         deletes = [f"_deleteItem\t{k}" for k in m.deletes if key_ok(k)]
+        line = object_line_maker(keys, obj_rows)
 
-        lines = object_lines(keys, obj_rows, range(len(keys)))
-        made = [creates[k] for k in keys if k in creates]
-        whole = "\n".join([head, *deletes, *made, *lines, hand]).encode("utf-8")
-        if len(whole) <= self.budget:
-            for k in keys:
-                self._last_sent[k] = self._messages
-            return Packed(whole, len(keys), 0)
+        # Try the whole update unless the last lines say it cannot fit (formatting costs).
+        if len(keys) * self._line_bytes <= self.budget:
+            lines = [line(j) for j in range(len(keys))]
+            made = [self._create_line(creates[k]) for k in keys if k in creates]
+            whole = "\n".join([head, *deletes, *made, *lines, hand]).encode("utf-8")
+            if lines:
+                self._line_bytes = len(whole) / len(lines)
+            if len(whole) <= self.budget:
+                for k in keys:
+                    self._last_sent[k] = self._messages
+                return Packed(whole, len(keys), 0)
 
         self.split_messages += 1
         left = self.budget - len(head.encode()) - len(hand.encode()) - 1
@@ -78,23 +85,32 @@ class ScenePacker:
             if size <= left:
                 kept_deletes.append(d)
                 left -= size
-        order = self._rank(keys, obj_rows, rows[0])
         chosen_creates, chosen = [], []
-        for j in order:
-            line = lines[j]
-            create = creates.get(keys[j])
-            size = len(line.encode()) + 1 + (len(create.encode()) + 1 if create else 0)
+        for j in self._rank(keys, obj_rows, rows[0]):
+            text = line(j)
+            c = creates.get(keys[j])
+            create = self._create_line(c) if c is not None else None
+            size = len(text.encode()) + 1 + (len(create.encode()) + 1 if create else 0)
             if size > left:
                 if left < 64:
                     break
                 continue
             left -= size
-            chosen.append(line)
+            chosen.append(text)
             if create:
                 chosen_creates.append(create)
             self._last_sent[keys[j]] = self._messages
+        if chosen:
+            self._line_bytes = (self.budget - left) / len(chosen)
         data = "\n".join([head, *kept_deletes, *chosen_creates, *chosen, hand]).encode("utf-8")
         return Packed(data, len(chosen), len(keys) - len(chosen), len(deletes) - len(kept_deletes))
+
+    def _create_line(self, c: ObjectCreate) -> str:
+        """A create's line, formatted once per key and descriptor (creates repeat until applied)."""
+        got = self._creates.get(c.key)
+        if got is None or got[0] != c.descriptor:
+            got = self._creates[c.key] = (c.descriptor, create_line(c))
+        return got[1]
 
     def _rank(self, keys: list[str], rows: np.ndarray, hand: np.ndarray) -> list[int]:
         """Object indices, the longest (weighted) wait first; ties: nearest the hand first."""
@@ -109,6 +125,7 @@ class ScenePacker:
         """Drop the waiting times (all, or of `keys`): a new headset starts from nothing."""
         if keys is None:
             self._last_sent.clear()
+            self._creates.clear()
         else:
             for k in keys:
                 self._last_sent.pop(k, None)

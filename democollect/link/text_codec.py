@@ -28,7 +28,7 @@ no buttons, pause, session, sequence numbers, sender time or goal feedback: the 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -73,11 +73,17 @@ _OBJECT_FMT = "%s\t%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g,%.6g\t%.6g,%.6
 _APP_ORDER = [0, 1, 2, 7, 8, 9, 3, 4, 5, 6, 10, 11, 12]  # position, velocity, quaternion, angular velocity
 
 
-def object_lines(keys: list[str], rows: np.ndarray, order: Iterable[int]) -> list[str]:
-    """The update lines of objects `order` (indices into `keys` and their Unity rows (n, 13):
-    position, quaternion, velocity, angular velocity), one per object, as `num` writes numbers."""
+def object_line_maker(keys: list[str], rows: np.ndarray) -> Callable[[int], str]:
+    """A function of i giving object i's update line, from `keys` and their wire rows (n, 13):
+    position, quaternion, velocity, angular velocity; numbers as `num` writes them."""
     cols = (np.asarray(rows, dtype=float).reshape(-1, 13)[:, _APP_ORDER] + 0.0).tolist()
-    return [_OBJECT_FMT % (keys[i], *cols[i]) for i in order]
+    return lambda i: _OBJECT_FMT % (keys[i], *cols[i])
+
+
+def object_lines(keys: list[str], rows: np.ndarray, order: Iterable[int]) -> list[str]:
+    """The update lines of objects `order` (indices into `keys` and `rows`), one per object."""
+    line = object_line_maker(keys, rows)
+    return [line(i) for i in order]
 
 
 def create_line(c: ObjectCreate) -> str:
