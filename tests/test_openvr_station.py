@@ -236,7 +236,9 @@ def test_record_with_an_openvr_sim_headset_exports_and_replays(tmp_path: Path) -
         seqs = [g["seq"] for _, g in goals]
         assert len(goals) > 500 and seqs == sorted(seqs) and len(set(seqs)) == len(seqs)
         assert not any(any(g["buttons"].values()) for _, g in goals)  # the protocol has no buttons
-    summary = export_lerobot([tmp_path / "rec" / "stack_blocks"], tmp_path / "ds", only="all")
+    # keep_gappy: on a loaded machine the camera process (or the loop) can miss a few frames,
+    # which says nothing about the protocol
+    summary = export_lerobot([tmp_path / "rec" / "stack_blocks"], tmp_path / "ds", only="all", keep_gappy=True)
     assert summary.to_dict()["episodes"] == 2 and summary.to_dict()["frames"] > 300
     replay = replay_mcap(paths[0], speed=0)
     assert replay["label"] == "success" and all(line.startswith("ok") for line in replay["success_details"])

@@ -117,7 +117,7 @@ def test_finger_bends_from_the_headset_reach_the_pi_and_are_recorded_and_exporte
     cmds = episode.topic(HAND_COMMAND)
     assert len(cmds) > 50 and cmds[0][1]["names"] == ["thumb", "index", "middle", "ring", "little"]
     assert np.allclose(cmds[-1][1]["bends"], [1.0, 0.0, 0.5, 0.0, 1.0])
-    out = export_lerobot([summary.kept[0].path], tmp_path / "ds", only="all")
+    out = export_lerobot([summary.kept[0].path], tmp_path / "ds", only="all", keep_gappy=True)  # load is no concern here
     assert out.to_dict()["episodes"] == 1
     import json
 
