@@ -55,6 +55,15 @@ _OUTCOME_FEEDBACK: dict[Outcome, tuple[GoalStatus, BlockReason]] = {
     Outcome.HELD_LINK_LOST: (GoalStatus.BLOCKED, BlockReason.LINK),
     Outcome.HELD_PAUSED: (GoalStatus.BLOCKED, BlockReason.PAUSED),
 }
+
+
+def goal_feedback_for(d: SafetyDecision) -> tuple[GoalStatus, BlockReason]:
+    """The goal status and block reason the headset is told for a safety decision (docs/protocol.md, section 7)."""
+    if d.outcome == Outcome.REENGAGED and d.wall_outcome in _OUTCOME_FEEDBACK:
+        return _OUTCOME_FEEDBACK[d.wall_outcome]  # re-engaged, but the walls had their say
+    return _OUTCOME_FEEDBACK.get(d.outcome, (GoalStatus.BLOCKED, BlockReason.OTHER))
+
+
 APPLIED_OUTCOMES = frozenset({Outcome.ACCEPTED, Outcome.REENGAGED, Outcome.LIMITED, Outcome.CLAMPED})
 
 
@@ -192,7 +201,9 @@ class StationCore:
             self._send_update(now)
         if now >= self._next_control:
             self._control_tick(now)
-        if now >= self._last_update_sent + self._scene_dt:  # the very sum `wake` was: a sim clock lands on it exactly
+        # the same sum as the wake time above: on a sim clock that wakes exactly then, a
+        # difference (now - last >= dt) can round below dt and the loop would never move on
+        if now >= self._last_update_sent + self._scene_dt:
             self._send_update(now)
 
     def _handle_frames(self, frames: list[HeadsetFrame], now: float) -> None:
@@ -214,10 +225,15 @@ class StationCore:
             self._on_decision(decision, frame.seq, frame.sent_ns, t_ns)
         latest = frames[-1]
         self._headset_known, self._headset_unknown = latest.known_keys, latest.unknown_keys
-        self._apply_command(t_ns, latest.seq)
-        hand = getattr(self.rig.backend, "hand", None)
-        if hand is not None and latest.finger_bends is not None and self._accepting_goals and not self._paused:
+        hand = self.rig.hand if self.rig.hand is not None else getattr(self.rig.backend, "hand", None)
+        bends = hand is not None and latest.finger_bends is not None and self._accepting_goals and not self._paused
+        # A gripper that is this very hand (robots.five_finger.HandGripper) must not first close
+        # every finger to the width and then take the bends: the bends drive it alone.
+        self._apply_command(t_ns, latest.seq, gripper=not (bends and getattr(self.rig.backend.gripper, "hand", None) is hand))
+        if bends:
             hand.set_finger_bends(latest.finger_bends)
+            if tap is not None:
+                tap.hand_command(latest.seq, latest.finger_bends, t_ns)
         received = self.transport.last_receive_time
         if received is not None:
             self.stats.goal_to_command_ns.append(int((self.clock.now() - received) * 1e9))
@@ -227,12 +243,12 @@ class StationCore:
             self.stats.goals_applied += 1
         if d.violated_walls:
             self.stats.wall_hits += 1
-        status, reason = _OUTCOME_FEEDBACK.get(d.outcome, (GoalStatus.BLOCKED, BlockReason.OTHER))
+        status, reason = goal_feedback_for(d)
         self._feedback = GoalFeedback(status, reason, d.reason[:200], seq, sent_ns)
         if self._tap is not None:
             self._tap.decision(d, t_ns)
 
-    def _apply_command(self, t_ns: int, seq: int) -> None:
+    def _apply_command(self, t_ns: int, seq: int, gripper: bool = True) -> None:
         command = self.safety.command
         if command is None:  # a replay before its first recorded command
             return
@@ -241,7 +257,8 @@ class StationCore:
             return
         backend = self.rig.backend
         backend.arm.go_to_pose(pose)
-        backend.gripper.goto_gripper(width)
+        if gripper:
+            backend.gripper.goto_gripper(width)
         self._sent_command = (pose, width)
         if self._tap is not None:
             self._tap.command(seq, pose, width, self.safety.state, self._sim_step(), t_ns)
@@ -338,6 +355,7 @@ class StationCore:
             self._session_id = frame.session_id
             self._last_buttons = None
             self._headset_known, self._headset_unknown = [], []
+            self._feedback = GoalFeedback()  # a new session must not see the old one's goal seq and send time
             if self._tap is not None:
                 self._tap.link_event(event, self._peer_text(), f"session {frame.session_id}", t_ns)
         if self._link_state != LinkState.LIVE:

@@ -57,7 +57,7 @@ class McapTap:
 
     def goal(self, frame: HeadsetFrame, t_ns: int) -> None:
         """/headset/goal, with the headset's own send time as publish time."""
-        self.sink.log(ch.HEADSET_GOAL, streams.headset_goal(frame), t_ns, frame.sent_ns)
+        self.sink.log(ch.HEADSET_GOAL, streams.headset_goal(frame), t_ns, frame.sent_ns or None)  # 0: no sender time (openvr)
 
     def decision(self, decision: SafetyDecision, t_ns: int) -> None:
         """/safety/decision."""
@@ -66,6 +66,10 @@ class McapTap:
     def command(self, goal_seq: int, pose: Pose, width: float, safety_state: str, sim_step: int | None, t_ns: int) -> None:
         """/robot/command."""
         self.sink.log(ch.ROBOT_COMMAND, streams.robot_command(goal_seq, pose, width, safety_state, sim_step=sim_step), t_ns)
+
+    def hand_command(self, goal_seq: int, bends, t_ns: int) -> None:  # type: ignore[no-untyped-def]
+        """/hand/command."""
+        self.sink.log(ch.HAND_COMMAND, streams.hand_command(goal_seq, bends), t_ns)
 
     def tick(self, now: float, t_ns: int, robot: RobotSample, objects: list[ObjectState], link_counters: dict) -> None:
         """/robot/state, /objects/state, lifecycle changes; /tf, /scene, cameras and link stats when due."""

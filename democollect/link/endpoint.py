@@ -24,7 +24,7 @@ from typing import ClassVar, Generic, TypeVar
 
 from democollect.errors import DemocollectError
 from democollect.link.codec import TYPE_HEADSET_FRAME, TYPE_STATION_UPDATE, encode_datagrams
-from democollect.link.datagrams import BROADCAST, Address, DatagramWire, UdpWire, memory_pipe
+from democollect.link.datagrams import BROADCAST, Address, DatagramWire, OnWire, UdpWire, memory_pipe
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.receiver import Receiver
@@ -61,7 +61,7 @@ def new_session_id() -> int:
     return secrets.randbits(32) or 1
 
 
-class LinkEndpoint(Generic[In, Out]):
+class LinkEndpoint(OnWire, Generic[In, Out]):
     """One side of the link: a datagram wire (a bound UDP socket by default) plus the receive path.
 
     Keyword options: `peer` - where to send before anything is received (None: nowhere);
@@ -70,9 +70,11 @@ class LinkEndpoint(Generic[In, Out]):
     for liveness and expiry (time.monotonic); `time_ns` - the sender timestamp
     (time.time_ns); `session_takeover_s`, `reassembly_timeout_s`, `max_partial_messages`,
     `max_fragments` - see `Receiver`; `rcvbuf` - socket receive buffer to ask for;
-    `wire` - carry datagrams on this wire instead of binding a UDP socket.
+    `wire` - carry datagrams on this wire instead of binding a UDP socket; `stats` - count
+    in these LinkStats (shared with another endpoint on the same port).
     """
 
+    protocol = "v1"
     receives: ClassVar[type]
     sends: ClassVar[type]
     _receive_type: ClassVar[int]
@@ -94,13 +96,14 @@ class LinkEndpoint(Generic[In, Out]):
         max_fragments: int = 1024,
         rcvbuf: int = 1 << 20,
         wire: DatagramWire | None = None,
+        stats: LinkStats | None = None,
     ) -> None:
         if not 0 < max_payload <= MAX_FRAGMENT_PAYLOAD:
             raise ValueError(f"max_payload must be within 1..{MAX_FRAGMENT_PAYLOAD}")
         self.session_id = new_session_id() if session_id is None else int(session_id)
         if not 0 < self.session_id < 2**32:
             raise ValueError("session_id must be within 1..2**32-1")
-        self.stats = LinkStats(peer=peer)
+        self.stats = stats if stats is not None else LinkStats(peer=peer)
         self.learn_peer = learn_peer
         self.max_payload = max_payload
         self._clock = clock
@@ -121,38 +124,12 @@ class LinkEndpoint(Generic[In, Out]):
                 raise LinkBindError.from_os_error(e, host, port) from None
         self._wire = wire
 
-    # ------------------------------------------------------------ properties
-
-    @property
-    def address(self) -> Address:
-        """The bound (host, port); the port is the real one when 0 was asked for."""
-        return self._wire.address
-
-    @property
-    def peer(self) -> Address | None:
-        """Where `send` goes (None: nobody heard yet)."""
-        return self.stats.peer
-
-    @property
-    def last_receive_time(self) -> float | None:
-        """`clock()` time of the latest delivered message (None: none yet)."""
-        return self.stats.last_receive_time
+    # ------------------------------------------------------------ properties (the rest: OnWire)
 
     @property
     def peer_session(self) -> int | None:
         """The peer's current session id."""
         return self._receiver.session_id
-
-    def fileno(self) -> int:
-        """The socket's descriptor, for select()/selectors (UDP wires only)."""
-        fileno = getattr(self._wire, "fileno", None)
-        if fileno is None:
-            raise TypeError(f"a {type(self._wire).__name__} has no file descriptor: use wait_readable")
-        return fileno()
-
-    def wait_readable(self, timeout_s: float) -> bool:
-        """Block up to `timeout_s` for a datagram; True when one is pending."""
-        return self._wire.wait_readable(timeout_s)
 
     # ------------------------------------------------------------ receive
 
@@ -208,19 +185,6 @@ class LinkEndpoint(Generic[In, Out]):
             st.messages_sent += 1
         st.bytes_out += total
         return total
-
-    # ------------------------------------------------------------ lifetime
-
-    def close(self) -> None:
-        """Close the wire (the socket)."""
-        self._wire.close()
-
-    def __enter__(self) -> "LinkEndpoint[In, Out]":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
 
 class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
     """The station's side: receives HeadsetFrames, sends StationUpdates to the learned headset."""
