@@ -1,7 +1,9 @@
-"""A scripted headset client driving a real station over loopback UDP, in one thread.
+"""A scripted headset client driving a real station, in one thread.
 
 Tests use it to send exactly the frames they mean (goals, silences, presses) and to see
-what a headset sees, while the station's loop is stepped in between.
+what a headset sees, while the station's loop is stepped in between: over loopback UDP on
+the wall clock (`station_and_driver`), or over the in-process link on a sim clock
+(`sim_station_and_driver`), where a run is the same on a loaded machine as on a quiet one.
 """
 
 from __future__ import annotations
@@ -13,10 +15,12 @@ from typing import Callable, Iterator
 import numpy as np
 
 from democollect.geometry import Pose
-from democollect.link.endpoint import HeadsetEndpoint
+from democollect.core.clock import SimClock
+from democollect.link.endpoint import HeadsetEndpoint, in_process_link
 from democollect.link.messages import Buttons, HeadsetFrame, StationUpdate
 from democollect.link.scene_sync import HeadsetScene
 from democollect.recipes import Recipe, load_recipe
+from democollect.rig import make_rig
 from democollect.session import open_station
 from democollect.core.station import StationCore
 
@@ -26,9 +30,11 @@ GoalFn = Callable[[float, StationUpdate | None], tuple[Pose, float] | None]
 class Driver:
     """Sends frames to a station at a rate and steps the station between them."""
 
-    def __init__(self, station: StationCore) -> None:
+    def __init__(self, station: StationCore, client: HeadsetEndpoint | None = None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
         self.station = station
-        self.client = HeadsetEndpoint(("127.0.0.1", station.transport.address[1]), host="127.0.0.1", port=0)
+        self.client = client or HeadsetEndpoint(("127.0.0.1", station.transport.address[1]), host="127.0.0.1", port=0)
+        self.clock = clock
         self.scene = HeadsetScene()
         self.last: StationUpdate | None = None
         self.updates = 0
@@ -62,11 +68,11 @@ class Driver:
 
     def run(self, seconds: float, goal_fn: GoalFn | None = None, rate_hz: float = 90.0) -> None:
         """For `seconds`: send goal_fn's goal at rate_hz (None: stay silent), step the station."""
-        start = time.monotonic()
+        start = self.clock()
         end = start + seconds
         next_send = start
         while True:
-            now = time.monotonic()
+            now = self.clock()
             if now >= end:
                 break
             if goal_fn is not None and now >= next_send:
@@ -96,6 +102,22 @@ def station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> Iter
             yield station, driver
         finally:
             driver.close()
+
+
+@contextmanager
+def sim_station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> Iterator[tuple[StationCore, Driver]]:
+    """A sim station on a sim clock and a driver on the other end of the in-process link."""
+    recipe = load_recipe(task) if isinstance(task, str) else task
+    clock = SimClock()
+    station_end, headset_end = in_process_link(clock=clock.now, time_ns=clock.time_ns)
+    rig = make_rig(recipe, seed=seed, cameras=False)
+    try:
+        station = StationCore(rig, station_end, clock)
+        yield station, Driver(station, client=headset_end, clock=clock.now)
+    finally:
+        headset_end.close()
+        station_end.close()
+        rig.close()
 
 
 def engage(driver: Driver, seconds: float = 0.4) -> Pose:

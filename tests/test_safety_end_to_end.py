@@ -1,7 +1,10 @@
 """Issue 7 end to end: a headset pushes through a wall and back, through the real station.
 
 The recorded commands stay inside, the recorded safety decisions say which goals hit the
-wall, and the sim arm itself never crosses it.
+wall, and the sim arm itself never crosses it. The station runs on a sim clock (the
+in-process link), so what the arm does is the same on a loaded machine as on a quiet one:
+on the wall clock a machine stall let the arm overshoot by up to 4 mm, because the speed
+limit counts wall time while the sim caps the robot time a stalled tick may run.
 """
 
 from pathlib import Path
@@ -17,13 +20,10 @@ from democollect.geometry import Pose
 from democollect.recipes import load_recipe, parse_recipe
 from democollect.safety.ee_polytope import EEPolytope
 from democollect.safety.workspace import Workspace
-from tests.loop_harness import engage, offset, station_and_driver
+from tests.loop_harness import engage, offset, sim_station_and_driver
 
 WALL_X = 0.85  # the recipe's x max
-# m the sim arm may overshoot a command while braking. Without load it stays under 1 mm; a
-# machine stall lets the wall-clock speed limit pass a longer step than the sim's capped tick
-# runs, and two CPU hogs on two cores gave up to 2.1 mm over 12 runs.
-TRACKING_SLACK = 0.004
+TRACKING_SLACK = 0.002  # m the sim arm may overshoot a command while braking
 
 
 def _recipe(mode: str):
@@ -38,7 +38,7 @@ def test_push_through_the_wall_and_back(tmp_path: Path, mode: str) -> None:
     space = Workspace.from_spec(recipe.workspace)
     hull = EEPolytope.from_spec(recipe.workspace)
     path = tmp_path / "wall.mcap"
-    with station_and_driver(recipe) as (station, driver):
+    with sim_station_and_driver(recipe) as (station, driver):
         hand = engage(driver)
         start = offset(hand, dz=-0.2)  # low over the table, x = 0.5
         driver.run(1.5, lambda t, last: (start.interpolate(hand, max(0.0, 1 - t)), 0.06))

@@ -120,6 +120,7 @@ class SimulatedHeadset:
         self._last: StationUpdate | None = None
         self._buttons = Buttons()
         self._episode_index = 0
+        self._was_recording = False
         self._episode_t0 = 0.0
         self._done_pressed = False
         self._send_ns: dict[int, int] = {}
@@ -233,7 +234,10 @@ class SimulatedHeadset:
             return
         rep = self._report
         rep.last_state = ep.state.name.lower()
-        if ep.state == EpisodeState.RECORDING and ep.index != self._episode_index:
+        # a new episode, or the same number again after a discard (`d` re-records it)
+        starting = ep.state == EpisodeState.RECORDING and (ep.index != self._episode_index or not self._was_recording)
+        self._was_recording = ep.state == EpisodeState.RECORDING
+        if starting:
             self._episode_index = ep.index
             self._episode_t0 = self._now()
             self._done_pressed = False
