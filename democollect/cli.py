@@ -397,6 +397,18 @@ def bench_sim_cmd(recipe: Recipe, seconds: float, as_json: bool) -> None:
     _bench_out("bench sim", bench_sim(task=recipe, seconds=seconds), as_json)
 
 
+@bench.command("tracker")
+@_recipe_options
+@click.option("--frames", default=200, show_default=True, type=click.IntRange(min=1), help="rendered views")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--json", "as_json", is_flag=True)
+def bench_tracker_cmd(recipe: Recipe, frames: int, seed: int, as_json: bool) -> None:
+    """AprilTag detection rate, pose error and speed on rendered sim views of the recipe's blocks."""
+    from democollect.bench.tracker_bench import bench_tracker
+
+    _bench_out("bench tracker", bench_tracker(recipe, frames=frames, seed=seed), as_json)
+
+
 @bench.command("latency")
 @click.option("--objects", default=4, show_default=True, type=click.IntRange(min=1))
 @click.option("--rate", "rate_hz", default=90.0, show_default=True, type=float)

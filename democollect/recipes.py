@@ -79,6 +79,9 @@ class ObjectSpec(_Strict):
     mass: Positive = 0.05
     friction: Positive = 1.0
     apriltag_id: Annotated[int, Field(ge=0)]
+    tag_size: Positive | None = Field(
+        default=None, description="edge of the tag's black square on the top face (m); default 3/4 of the face"
+    )
     pose: PoseSpec
     randomize: Randomization = Randomization()
 

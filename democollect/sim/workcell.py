@@ -18,8 +18,10 @@ from democollect.geometry import Pose
 from democollect.recipes import CameraSpec, Recipe
 from democollect.robots.sim_panda import SimPandaBackend
 from democollect.sim import camera as _camera
+from democollect.sim import tag_blocks
 from democollect.sim.bullet import BulletClient
 from democollect.tasks import Task
+from democollect.vision.tag_map import tag_fraction
 
 GRAVITY = 9.81
 TABLE_EXTENT = ((-0.3, 1.1), (-0.6, 0.6))  # m, x and y range of the table top
@@ -64,7 +66,10 @@ class Workcell:
             self.robot.world = self
         else:
             self.robot.reload()  # the same backend object: callers may hold on to it
-        self._object_ids = {o.key: self._add_block(o.size, o.color, o.mass, o.friction) for o in self.recipe.objects}
+        self._object_ids = {
+            o.key: self._add_block(o.size, o.color, o.mass, o.friction, tag=(o.apriltag_id, tag_fraction(o)))
+            for o in self.recipe.objects
+        }
         self._target_ids = {t.key: self._add_block(t.size, t.color) for t in self.recipe.targets}
         self._fresh = True
 
@@ -88,11 +93,17 @@ class Workcell:
             basePosition=[0.0, 0.0, top - 0.8],
         )
 
-    def _add_block(self, size, color, mass: float = 0.0, friction: float | None = None) -> int:
-        """A box body; without friction it is a visual-only marker (a target)."""
+    def _add_block(self, size, color, mass: float = 0.0, friction: float | None = None, tag=None) -> int:
+        """A box body; without friction it is a visual-only marker (a target).
+
+        `tag` = (AprilTag id, tag edge / face edge): the block is a mesh printed with its tag.
+        """
         c = self.client
         half = [s / 2 for s in size]
-        visual = c.createVisualShape(c.GEOM_BOX, halfExtents=half, rgbaColor=list(color))
+        if tag is None:
+            visual = c.createVisualShape(c.GEOM_BOX, halfExtents=half, rgbaColor=list(color))
+        else:
+            visual = tag_blocks.tagged_visual(c, tag[0], list(size), tag[1], color)
         if friction is None:
             return c.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=visual)
         body = c.createMultiBody(
@@ -101,6 +112,8 @@ class Workcell:
             baseVisualShapeIndex=visual,
             useMaximalCoordinates=True,  # a plain rigid body: much cheaper than a floating-base multibody
         )
+        if tag is not None:
+            tag_blocks.add_tag_texture(c, body, tag[0], list(size), tag[1], color)
         # A block left alone sleeps (no contact solving) until something touches it.
         c.changeDynamics(
             body, -1, lateralFriction=friction, spinningFriction=0.002, rollingFriction=0.0, restitution=0.0,
