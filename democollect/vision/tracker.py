@@ -1,0 +1,216 @@
+"""The tag-based object tracker: fuses detections of several cameras into tracked objects.
+
+- An object enters after `enter_after` consistent detections (each within
+  `consistency_m` of the one before, none more than `leave_after_s` apart), so a single
+  misread tag never creates an object in the headset.
+- It leaves after `leave_after_s` unseen. Until then it keeps its key and its last pose
+  (at rest): the gripper hiding the block it carries is not a delete and a create.
+- Detections of one object from several cameras at about the same instant are fused:
+  a weighted mean (weights fall with reprojection error and distance) after dropping
+  estimates far from the others.
+- Velocity and angular velocity are least-squares slopes of the positions and rotation
+  vectors over the last `window_s` seconds of fused poses.
+
+It implements `ObjectTracker`: `update(now_s)` takes what the detection source has
+delivered and returns the objects present.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Protocol
+
+import numpy as np
+
+from democollect.geometry import Pose, normalize_quat, quat_conjugate, quat_multiply
+from democollect.vision.base import ObjectState
+from democollect.vision.detections import ObjectDetection
+
+FUSE_WINDOW_S = 0.02  # detections this close in time are one observation
+SEED_HISTORY = 16  # most fused poses kept per track (the window usually holds fewer)
+
+
+class DetectionSource(Protocol):
+    """Where detections come from (a detector process, a test)."""
+
+    def poll(self) -> list[ObjectDetection]:
+        """Detections delivered since the last call."""
+
+
+def quat_log(q: np.ndarray) -> np.ndarray:
+    """Rotation vector (axis * angle, rad) of a unit quaternion (x, y, z, w)."""
+    q = q if q[3] >= 0 else -q
+    s = np.linalg.norm(q[:3])
+    if s < 1e-12:
+        return 2.0 * q[:3]
+    return q[:3] / s * 2.0 * np.arctan2(s, q[3])
+
+
+def average_quat(quats: list[np.ndarray], weights: list[float]) -> np.ndarray:
+    """Weighted mean orientation (sign-aligned linear mean; accurate for nearby rotations)."""
+    ref = quats[0]
+    acc = np.zeros(4)
+    for q, w in zip(quats, weights):
+        acc += w * (q if np.dot(q, ref) >= 0 else -q)
+    return normalize_quat(acc)
+
+
+def fuse(detections: list[ObjectDetection], outlier_m: float) -> Pose:
+    """One pose from several estimates of the same object at the same instant."""
+    if len(detections) == 1:
+        return detections[0].pose
+    pos = np.array([d.pose.position for d in detections])
+    median = np.median(pos, axis=0)
+    keep = [d for d, p in zip(detections, pos) if np.linalg.norm(p - median) <= outlier_m] or detections
+    # the pose error of a tag grows with its distance and its reprojection error
+    weights = [1.0 / ((d.distance_m + 0.05) ** 2 * (d.reprojection_error_px + 0.2)) for d in keep]
+    total = sum(weights)
+    position = sum(w * d.pose.position for w, d in zip(weights, keep)) / total
+    return Pose(position, average_quat([d.pose.orientation for d in keep], weights))
+
+
+@dataclass
+class Track:
+    """What the tracker knows of one object."""
+
+    key: str
+    confirmed: bool = False
+    hits: int = 0  # consistent detections in a row (before it is confirmed)
+    last_seen_s: float = -np.inf
+    pose: Pose | None = None
+    history: deque = field(default_factory=lambda: deque(maxlen=SEED_HISTORY))  # (t_s, Pose)
+
+
+@dataclass
+class TrackerCounts:
+    """What the tracker has done (for status lines and tests)."""
+
+    detections: int = 0
+    stale: int = 0  # detections older than the track's latest, dropped
+    enters: int = 0
+    leaves: int = 0
+    rejected_enters: int = 0  # candidate runs broken by an inconsistent detection
+
+
+class TagTracker:
+    """Tracks the tag map's objects from detections (implements ObjectTracker)."""
+
+    def __init__(
+        self,
+        keys: Iterable[str],
+        source: DetectionSource | None = None,
+        enter_after: int = 3,
+        leave_after_s: float = 1.0,
+        consistency_m: float = 0.03,
+        window_s: float = 0.3,
+        extra: Callable[[], list[ObjectState]] | None = None,
+    ) -> None:
+        """`keys`: the objects that may appear; `extra`: states appended to every update
+        (the sim's targets, shown in the headset but not seen by any camera)."""
+        if enter_after < 1 or leave_after_s <= 0 or window_s <= 0:
+            raise ValueError("enter_after must be >= 1, leave_after_s and window_s > 0")
+        self.keys = set(keys)
+        self.source = source
+        self.enter_after = enter_after
+        self.leave_after_s = leave_after_s
+        self.consistency_m = consistency_m
+        self.window_s = window_s
+        self.extra = extra
+        self.counts = TrackerCounts()
+        self.tracks: dict[str, Track] = {}
+        self._pending: list[ObjectDetection] = []
+
+    # --- input -------------------------------------------------------------------------
+    def observe(self, detections: Iterable[ObjectDetection]) -> None:
+        """Add detections (any cameras, any order); they are used at the next update."""
+        self._pending.extend(d for d in detections if d.key in self.keys)
+
+    def _take(self) -> list[ObjectDetection]:
+        if self.source is not None:
+            self.observe(self.source.poll())
+        out, self._pending = self._pending, []
+        return out
+
+    # --- the filter --------------------------------------------------------------------
+    def update(self, now_s: float) -> list[ObjectState]:
+        """Fold in the new detections, drop objects unseen too long, return those present."""
+        new = sorted(self._take(), key=lambda d: d.t_s)
+        self.counts.detections += len(new)
+        by_key: dict[str, list[ObjectDetection]] = {}
+        for d in new:
+            by_key.setdefault(d.key, []).append(d)
+        for key, dets in by_key.items():
+            track = self.tracks.setdefault(key, Track(key))
+            # group detections taken at about the same time (one capture, several cameras)
+            group: list[ObjectDetection] = []
+            for d in dets:
+                if group and d.t_s - group[0].t_s > FUSE_WINDOW_S:
+                    self._step(track, group)
+                    group = []
+                group.append(d)
+            if group:
+                self._step(track, group)
+        states = []
+        for key in list(self.tracks):
+            track = self.tracks[key]
+            if now_s - track.last_seen_s > self.leave_after_s:
+                if track.confirmed:
+                    self.counts.leaves += 1
+                del self.tracks[key]
+                continue
+            if track.confirmed:
+                states.append(self._state(track, now_s))
+        if self.extra is not None:
+            states.extend(self.extra())
+        return states
+
+    def _step(self, track: Track, group: list[ObjectDetection]) -> None:
+        t = max(d.t_s for d in group)
+        if t <= track.last_seen_s:
+            self.counts.stale += len(group)
+            return
+        pose = fuse(group, self.consistency_m)
+        if not track.confirmed:
+            consistent = (
+                track.pose is not None
+                and t - track.last_seen_s <= self.leave_after_s
+                and pose.distance(track.pose) <= self.consistency_m
+            )
+            if consistent:
+                track.hits += 1
+            else:
+                if track.hits > 0:
+                    self.counts.rejected_enters += 1
+                track.hits = 1
+                track.history.clear()
+            if track.hits >= self.enter_after:
+                track.confirmed = True
+                self.counts.enters += 1
+        track.pose = pose
+        track.last_seen_s = t
+        track.history.append((t, pose))
+
+    def _state(self, track: Track, now_s: float) -> ObjectState:
+        recent = [(t, p) for t, p in track.history if t >= track.last_seen_s - self.window_s]
+        if now_s - track.last_seen_s > self.window_s or len(recent) < 2:
+            # unseen for a while (occluded): hold the last pose, at rest
+            return ObjectState(track.key, track.pose)
+        return ObjectState(track.key, track.pose, *velocities(recent))
+
+
+def velocities(samples: list[tuple[float, Pose]]) -> tuple[np.ndarray, np.ndarray]:
+    """(linear m/s, angular rad/s, world frame): least-squares slopes over timed poses."""
+    t = np.array([s[0] for s in samples])
+    t = t - t.mean()
+    denom = float(np.dot(t, t))
+    if denom <= 0:
+        return np.zeros(3), np.zeros(3)
+    pos = np.array([s[1].position for s in samples])
+    ref = samples[-1][1].orientation
+    # rotation vectors of each orientation relative to the latest, in the world frame:
+    # q_i = exp(w (t_i - t_ref)) q_ref, so their slope is w
+    rot = np.array([quat_log(quat_multiply(s[1].orientation, quat_conjugate(ref))) for s in samples])
+    v = (t @ (pos - pos.mean(axis=0))) / denom
+    w = (t @ (rot - rot.mean(axis=0))) / denom
+    return v, w
