@@ -41,17 +41,24 @@ class Rig:
             hook()
 
 
-def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False) -> Rig:
+OBJECT_SOURCES = ("truth", "vision")
+
+
+def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False,
+             objects: str = "truth") -> Rig:
     """Build the rig the recipe's backend asks for (robots/registry.py knows the backends).
 
     `cameras=False`: none (nothing is recorded). `lockstep_cameras`: sim cameras render
-    every frame due, the loop waiting for them (for runs on a sim clock).
+    every frame due, the loop waiting for them (for runs on a sim clock). `objects`: in the
+    sim, "truth" (the simulator's poses) or "vision" (the tag tracker on rendered images).
     """
+    if objects not in OBJECT_SOURCES:
+        raise RecipeError(f"objects must be one of {', '.join(OBJECT_SOURCES)}, not {objects!r}")
     entry = backend_entry(recipe.robot.backend)
     if cameras:
         _check_cameras(recipe, entry.simulated)
     if entry.simulated:
-        return _make_sim_rig(recipe, seed, cameras, lockstep_cameras)
+        return _make_sim_rig(recipe, seed, cameras, lockstep_cameras, objects)
     backend = make_backend(recipe)
     # No camera tracker is built for hardware yet: the scene shows the hand only.
     return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
@@ -75,13 +82,28 @@ class _NoObjects:
         return []
 
 
-def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_cameras: bool) -> Rig:
+def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_cameras: bool, objects: str) -> Rig:
     from democollect.sim.workcell import Workcell  # lazy: pybullet
     from democollect.sim.tracker import SimObjectTracker
 
     cell = Workcell(recipe, seed=seed)
     cameras = None
     hooks = [cell.close]
+    tracker = SimObjectTracker(cell, include_targets=True)  # targets are shown (and recorded) as static objects
+    reset = cell.reset
+    if objects == "vision":
+        from democollect.sim.vision_tracker import SimVisionTracker
+
+        try:
+            tracker = SimVisionTracker(cell, recipe, lockstep=lockstep_cameras)
+        except ValueError as err:
+            cell.close()
+            raise RecipeError(f"{recipe.source or recipe.name}: --objects vision: {err}") from None
+        hooks.insert(0, tracker.close)
+
+        def reset(seed: int | None = None) -> None:
+            cell.reset(seed=seed)
+            tracker.reset()
     if recipe.cameras and with_cameras:
         from democollect.sim.camera_process import SimCameraProcess, workcell_snapshot
 
@@ -90,9 +112,9 @@ def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_camera
     return Rig(
         recipe=recipe,
         backend=cell.robot,
-        tracker=SimObjectTracker(cell, include_targets=True),  # targets are shown (and recorded) as static objects
+        tracker=tracker,
         cameras=cameras,
-        reset_scene=lambda s: cell.reset(seed=s),
+        reset_scene=lambda s: reset(seed=s),
         success=cell.is_success,
         success_details=cell.success_details,
         close_hooks=hooks,

@@ -34,14 +34,20 @@ class SceneSnapshot:
     poses: dict[str, list[float]]  # key -> [x, y, z, qx, qy, qz, qw], objects and targets
 
 
-def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multiprocessing Connection
+def _render_worker(recipe_yaml: str, conn, detect: bool = False) -> None:  # noqa: ANN001 - a multiprocessing Connection
     from democollect.recipes import recipe_from_yaml
+    from democollect.sim.camera import render_intrinsics
     from democollect.sim.workcell import Workcell
-    from democollect.vision.camera_model import encode_jpeg
+    from democollect.vision.camera_model import camera_pose, encode_jpeg
+    from democollect.vision.detections import detect_objects
+    from democollect.vision.tag_map import tag_map
+    from democollect.vision.tags import TagDetector
 
     recipe = recipe_from_yaml(recipe_yaml, "<renderer>")
     cell = Workcell(recipe, seed=0)
     specs = {s.name: s for s in recipe.cameras}
+    tags, detector = tag_map(recipe), TagDetector()
+    views = {name: (render_intrinsics(spec), camera_pose(spec)) for name, spec in specs.items()}
     cell.render(next(iter(specs.values())))  # warm the renderer's caches before saying ready
     conn.send("ready")
     while True:
@@ -53,26 +59,38 @@ def _render_worker(recipe_yaml: str, conn) -> None:  # noqa: ANN001 - a multipro
         cell.robot.gripper.reset(snap.gripper_width)
         for key, pose in snap.poses.items():
             cell.set_object_pose(key, Pose.from_list(pose))
-        frames = [(name, t_ns, encode_jpeg(cell.render(specs[name]))) for name in names]
-        conn.send(frames)
+        if detect:  # the tags' object poses, not the images
+            out = []
+            for name in names:
+                k, cam = views[name]
+                out.extend(detect_objects(cell.render(specs[name]), name, t_ns / 1e9, k, cam, tags, detector))
+            conn.send(out)
+        else:
+            conn.send([(name, t_ns, encode_jpeg(cell.render(specs[name]))) for name in names])
     cell.close()
 
 
 class SimCameraProcess:
     """The recipe's sim cameras, rendered from snapshots in a child process."""
 
-    def __init__(self, recipe: Recipe, snapshot: Callable[[], SceneSnapshot], lockstep: bool = False) -> None:
+    def __init__(self, recipe: Recipe, snapshot: Callable[[], SceneSnapshot], lockstep: bool = False,
+                 detect: bool = False) -> None:
         """`lockstep`: a capture waits for the previous one instead of skipping (a sim clock
-        has no deadline, and every frame due should be rendered)."""
+        has no deadline, and every frame due should be rendered). `detect`: the child finds
+        the AprilTags in its renders and returns object detections (`detections()`) instead
+        of JPEG frames."""
         self.specs: dict[str, CameraSpec] = {s.name: s for s in recipe.cameras}
         self._snapshot = snapshot
         self.lockstep = lockstep
         self.skipped = 0
         self._busy = False
         self._ready: list[CameraFrame] = []
+        self.detect = detect
+        self._detections: list = []
         ctx = mp.get_context("spawn")  # never fork a process holding a pybullet client
         self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=_render_worker, args=(recipe.to_yaml(), child), name="sim-cameras", daemon=True)
+        self._proc = ctx.Process(target=_render_worker, args=(recipe.to_yaml(), child, detect),
+                                 name="sim-detector" if detect else "sim-cameras", daemon=True)
         self._proc.start()
         child.close()
         # The first episode must not start before the renderer can draw it.
@@ -105,6 +123,12 @@ class SimCameraProcess:
         out, self._ready = self._ready, []
         return out
 
+    def detections(self) -> list:
+        """Object detections (ObjectDetection) finished since the last call (with `detect`)."""
+        self._receive()
+        out, self._detections = self._detections, []
+        return out
+
     def _receive(self) -> None:
         if self._busy and self._conn.poll():
             try:
@@ -112,7 +136,10 @@ class SimCameraProcess:
             except EOFError:
                 raise RuntimeError("the sim camera renderer process died") from None
             self._busy = False
-            self._ready.extend(CameraFrame(name, t_ns, jpeg) for name, t_ns, jpeg in batch)
+            if self.detect:
+                self._detections.extend(batch)
+            else:
+                self._ready.extend(CameraFrame(name, t_ns, jpeg) for name, t_ns, jpeg in batch)
 
     def close(self) -> None:
         """Stop the child process."""
