@@ -371,6 +371,44 @@ def recipes_cmd(recipe_dirs: tuple[Path, ...], as_json: bool) -> None:
     click.echo(f"search order: --recipes DIR, ${RECIPES_ENV}, built-in; first match wins")
 
 
+@main.command("calibrate")
+@click.argument("image", type=click.Path(exists=True, dir_okay=False))
+@click.option("--fx", type=float, required=True, help="focal length (px), from the camera's intrinsics")
+@click.option("--fy", type=float, default=None, help="default: fx")
+@click.option("--cx", type=float, required=True, help="principal point (px, OpenCV convention)")
+@click.option("--cy", type=float, required=True)
+@click.option("--cols", type=click.IntRange(min=1), required=True, help="tags per row of the board")
+@click.option("--rows", type=click.IntRange(min=1), required=True)
+@click.option("--tag-size", type=float, required=True, help="edge of a tag's black square (m)")
+@click.option("--pitch", type=float, required=True, help="distance between tag centres (m)")
+@click.option("--first-id", type=int, default=0, show_default=True)
+@click.option("--json", "as_json", is_flag=True)
+def calibrate_cmd(image: str, fx: float, fy: float | None, cx: float, cy: float, cols: int, rows: int,
+                  tag_size: float, pitch: float, first_id: int, as_json: bool) -> None:
+    """A camera's pose from one image of a tag board (board frame: first tag's centre, docs/vision.md)."""
+    import cv2
+    import numpy as np
+
+    from democollect.vision.calibrate import TagBoard, board_pose
+    from democollect.vision.tags import TagDetector
+
+    bgr = cv2.imread(image, cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise DemocollectError(f"{image}: not an image OpenCV can read")
+    k = np.array([[fx, 0.0, cx], [0.0, fy if fy is not None else fx, cy], [0.0, 0.0, 1.0]])
+    board = TagBoard(cols, rows, tag_size, pitch, first_id)
+    result = board_pose(TagDetector().detect(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)), board, k)
+    pose = result.camera_in_board
+    out = {"camera_in_board": pose.to_list(), "tags_used": result.tags_used, "rms_px": result.rms_px}
+    if as_json:
+        _echo_json(out)
+    else:
+        _table("camera pose in the board frame", [
+            ("position_m", [round(v, 4) for v in pose.position]),
+            ("orientation_xyzw", [round(v, 5) for v in pose.orientation]),
+            ("tags_used", result.tags_used), ("rms_px", round(result.rms_px, 3))])
+
+
 # --- bench ---------------------------------------------------------------------------------
 
 

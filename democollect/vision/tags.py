@@ -71,6 +71,9 @@ class TagDetector:
         # docs/vision.md)
         params.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_APRILTAG
         params.minMarkerPerimeterRate = 0.02  # small tags far away in a 320x240 image
+        # read each code cell from 8x8 pixels of the unwarped tag (default 4): on 320x240
+        # views a quarter more small tags decode, at little cost (measured: docs/vision.md)
+        params.perspectiveRemovePixelPerCell = 8
         self._detector = cv2.aruco.ArucoDetector(_dictionary(), params)
 
     def detect(self, image: np.ndarray) -> list[TagDetection]:
