@@ -127,8 +127,8 @@ def test_render_gives_an_rgb_image_of_the_scene(workcell, recipe):
     assert img.shape == (cam.height, cam.width, 3)
     assert img.dtype == np.uint8
     assert img.std() > 10  # not a blank frame
-    # the red block is in view: some strongly red pixels
-    red = (img[:, :, 0] > 150) & (img[:, :, 1] < 80) & (img[:, :, 2] < 80)
+    # the red block is in view: some strongly red pixels (its shaded sides: the top carries its tag)
+    red = (img[:, :, 0] > 110) & (img[:, :, 1] < 60) & (img[:, :, 2] < 60)
     assert red.sum() > 20
     # targets are for the headset: a camera sees them only when asked
     shown = workcell.render(cam, show_targets=True)
