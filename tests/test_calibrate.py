@@ -9,7 +9,7 @@ from democollect.geometry import Pose
 from democollect.recipes import CameraSpec
 from democollect.sim import tag_blocks
 from democollect.sim.bullet import BulletClient
-from democollect.sim.camera import render, render_intrinsics
+from democollect.sim.camera import intrinsics, render
 from democollect.vision.calibrate import CalibrationError, TagBoard, board_pose
 from democollect.vision.camera_model import camera_pose
 from democollect.vision.tags import TagDetector
@@ -40,7 +40,7 @@ def test_camera_pose_from_a_rendered_board(eye):
     spec, image = _render_board(eye, [0.47, 0.07, 0.0])
     dets = TagDetector().detect(image)
     assert len(dets) == 6
-    result = board_pose(dets, BOARD, render_intrinsics(spec))
+    result = board_pose(dets, BOARD, intrinsics(spec))
     camera_in_world = BOARD_IN_WORLD.compose(result.camera_in_board)
     truth = camera_pose(spec)
     assert camera_in_world.distance(truth) < 0.005
@@ -52,10 +52,10 @@ def test_too_few_board_tags_is_an_error():
     spec, image = _render_board([0.9, 0.05, 0.5], [0.47, 0.07, 0.0])
     dets = TagDetector().detect(image)[:1]
     with pytest.raises(CalibrationError, match="saw 1 tag"):
-        board_pose(dets, BOARD, render_intrinsics(spec))
+        board_pose(dets, BOARD, intrinsics(spec))
     other = TagBoard(cols=2, rows=2, tag_size=0.045, pitch=0.07, first_id=100)
     with pytest.raises(CalibrationError, match="saw 0 tag"):
-        board_pose(TagDetector().detect(image), other, render_intrinsics(spec))
+        board_pose(TagDetector().detect(image), other, intrinsics(spec))
 
 
 def test_calibrate_command(tmp_path):
@@ -69,7 +69,7 @@ def test_calibrate_command(tmp_path):
     spec, image = _render_board([0.9, 0.05, 0.5], [0.47, 0.07, 0.0])
     path = tmp_path / "board.png"
     cv2.imwrite(str(path), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
-    k = render_intrinsics(spec)
+    k = intrinsics(spec)
     result = CliRunner().invoke(main, ["calibrate", str(path), "--fx", str(k[0, 0]), "--cx", str(k[0, 2]),
                                        "--cy", str(k[1, 2]), "--cols", "3", "--rows", "2", "--tag-size", "0.045",
                                        "--pitch", "0.07", "--first-id", "10", "--json"])

@@ -8,7 +8,7 @@ import pytest
 from democollect.bench.tracker_bench import _scene, bench_tracker
 from democollect.geometry import Pose, quat_from_euler
 from democollect.recipes import CameraSpec, load_recipe
-from democollect.sim.camera import render, render_intrinsics
+from democollect.sim.camera import intrinsics, render
 from democollect.vision.camera_model import camera_pose
 from democollect.vision.tag_map import tag_map
 from democollect.vision.tags import TagDetector, estimate_tag_pose, tag_object_points
@@ -31,12 +31,12 @@ def _view(recipe, eye, yaw):
 
 
 @pytest.mark.parametrize("yaw", [0.0, 0.7, 2.5])
-def test_rendered_tag_corners_match_the_render_intrinsics(recipe, yaw):
+def test_rendered_tag_corners_match_the_intrinsics(recipe, yaw):
     block, spec, image = _view(recipe, [0.45, -0.05, 0.28], yaw)
     entry = tag_map(recipe)[0]
     dets = TagDetector().detect(image)
     assert [d.tag_id for d in dets] == [0]
-    k, cam = render_intrinsics(spec), camera_pose(spec)
+    k, cam = intrinsics(spec), camera_pose(spec)
     tag_world = block.compose(entry.tag_in_object)
     pts = cam.inverse().compose(tag_world).transform_points(tag_object_points(entry.size))
     uv = (k @ pts.T).T
@@ -50,10 +50,10 @@ def test_rendered_tag_corners_match_the_render_intrinsics(recipe, yaw):
 
 
 def test_nominal_centre_is_off_for_the_renderer(recipe):
-    """The renderer's principal point is not the nominal ((W-1)/2, (H-1)/2): using it costs a pixel."""
+    """The renderer's principal point is intrinsics()'s (W/2, H/2), not the textbook ((W-1)/2, (H-1)/2)."""
     block, spec, image = _view(recipe, [0.5, 0.02, 0.2], 0.3)
     dets = TagDetector().detect(image)
-    k = render_intrinsics(spec)
+    k = intrinsics(spec)
     nominal = k.copy()
     nominal[0, 2], nominal[1, 2] = (spec.width - 1) / 2, (spec.height - 1) / 2
     cam, entry = camera_pose(spec), tag_map(recipe)[0]

@@ -19,7 +19,7 @@ from democollect.geometry import Pose, quat_from_euler
 from democollect.recipes import CameraSpec, Recipe
 from democollect.sim import tag_blocks
 from democollect.sim.bullet import BulletClient
-from democollect.sim.camera import render, render_intrinsics
+from democollect.sim.camera import intrinsics, render
 from democollect.vision.camera_model import camera_pose
 from democollect.vision.tag_map import tag_fraction, tag_map
 from democollect.vision.tags import TagDetector, estimate_tag_pose, tag_object_points
@@ -95,7 +95,7 @@ def bench_tracker(recipe: Recipe, frames: int = 200, seed: int = 0) -> dict:
                     client.resetBasePositionAndOrientation(bodies[key], pose.position.tolist(), pose.orientation.tolist())
                 spec = CameraSpec(name="bench", width=w, height=h, fov_deg=FOV_DEG, position=eye.tolist(),
                                   look_at=centre.tolist(), up=[0.0, 0.0, 1.0] if abs(eye[2] - centre[2]) < 0.99 * np.linalg.norm(eye - centre) else [1.0, 0.0, 0.0])
-                k, cam = render_intrinsics(spec), camera_pose(spec)
+                k, cam = intrinsics(spec), camera_pose(spec)
                 image = render(client, spec)
                 visible = {e.tag_id for key, e in by_key.items()
                            if _in_view(poses[key].compose(e.tag_in_object), e.size, cam, k, w, h)}

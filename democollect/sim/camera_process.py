@@ -36,7 +36,7 @@ class SceneSnapshot:
 
 def _render_worker(recipe_yaml: str, conn, detect: bool = False) -> None:  # noqa: ANN001 - a multiprocessing Connection
     from democollect.recipes import recipe_from_yaml
-    from democollect.sim.camera import render_intrinsics
+    from democollect.sim.camera import intrinsics
     from democollect.sim.workcell import Workcell
     from democollect.vision.camera_model import camera_pose, encode_jpeg
     from democollect.vision.detections import detect_objects
@@ -47,7 +47,7 @@ def _render_worker(recipe_yaml: str, conn, detect: bool = False) -> None:  # noq
     cell = Workcell(recipe, seed=0)
     specs = {s.name: s for s in recipe.cameras}
     tags, detector = tag_map(recipe), TagDetector()
-    views = {name: (render_intrinsics(spec), camera_pose(spec)) for name, spec in specs.items()}
+    views = {name: (intrinsics(spec), camera_pose(spec)) for name, spec in specs.items()}
     cell.render(next(iter(specs.values())))  # warm the renderer's caches before saying ready
     conn.send("ready")
     while True:
