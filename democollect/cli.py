@@ -452,13 +452,17 @@ def bench_tracker_cmd(recipe: Recipe, frames: int, seed: int, as_json: bool) -> 
 @click.option("--rate", "rate_hz", default=90.0, show_default=True, type=float)
 @click.option("--duration", default=20.0, show_default=True, type=float)
 @click.option("--flood", is_flag=True, help="send as fast as the station answers")
+@click.option("--objects-source", type=click.Choice(["truth", "vision"]), default="truth", show_default=True,
+              help="vision: the tag tracker on a static camera's rendered images")
 @click.option("--json", "as_json", is_flag=True)
-def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool, as_json: bool) -> None:
+def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool, objects_source: str,
+                      as_json: bool) -> None:
     """Simulated headset over loopback: rates, latencies, losses (beside the headset's own)."""
     from democollect.bench.latency_bench import bench_latency
 
     try:
-        result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood)
+        result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood,
+                               objects_source=objects_source)
     except ValueError as err:  # a bad figure given on the command line
         raise DemocollectError(str(err)) from None
     _bench_out("bench latency", result, as_json)

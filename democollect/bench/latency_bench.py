@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import time
-from typing import Any
+from contextlib import ExitStack, contextmanager
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -74,14 +75,58 @@ def _pct_ms(values_ns, q: float) -> float | None:
     return float(np.percentile(v, q) / 1e6) if v.size else None
 
 
-def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 20.0, flood: bool = False) -> dict[str, Any]:
-    """Run the station against a headset process; the figures of issue 3."""
+# A static 640x480 camera this far behind and above the blocks' centre decodes their tags.
+VISION_CAMERA_OFFSET = (0.25, 0.0, 0.4)
+
+
+def with_vision_camera(recipe: Recipe) -> Recipe:
+    """The recipe with one static camera looking down at its blocks from the front, as its only camera."""
+    centre = np.mean([o.pose.position for o in recipe.objects], axis=0)
+    data = recipe.model_dump(mode="json", exclude={"source"})
+    data["cameras"] = [{"name": "static", "kind": "sim", "width": 640, "height": 480, "fov_deg": 60, "fps": 10,
+                        "position": (centre + VISION_CAMERA_OFFSET).tolist(), "look_at": centre.tolist()}]
+    return parse_recipe(data, source=f"<{recipe.name} + static camera>")
+
+
+@contextmanager
+def _vision_station(recipe: Recipe, port: int) -> Iterator[Any]:
+    """A wall-clock UDP station whose objects come from the tag tracker on rendered images.
+
+    Assembled here because `session.open_station` does not take the object source yet.
+    """
+    from democollect.core.clock import WallClock
+    from democollect.core.station import StationCore
+    from democollect.link.endpoint import StationEndpoint
+    from democollect.rig import make_rig
+
+    with ExitStack() as stack:
+        endpoint = StationEndpoint(host="127.0.0.1", port=port)
+        stack.callback(endpoint.close)
+        rig = make_rig(recipe, seed=0, cameras=False, objects="vision")
+        stack.callback(rig.close)
+        yield StationCore(rig, endpoint, WallClock())
+
+
+def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 20.0, flood: bool = False,
+                  objects_source: str = "truth") -> dict[str, Any]:
+    """Run the station against a headset process; the figures of issue 3.
+
+    `objects_source` "vision": the objects come from the tag tracker on a static camera's
+    rendered images (detection in its own process), not from the simulator.
+    """
     from democollect.session import open_station
 
     recipe = recipe_with_objects(objects)
+    if objects_source == "vision":
+        recipe = with_vision_camera(recipe)
+        opened = _vision_station(recipe, port=0)
+    elif objects_source == "truth":
+        opened = open_station(recipe, seed=0, host="127.0.0.1", port=0)
+    else:
+        raise ValueError(f"objects source must be truth or vision, not {objects_source!r}")
     ctx = mp.get_context("spawn")
     results = ctx.Queue()
-    with open_station(recipe, seed=0, host="127.0.0.1", port=0) as station:
+    with opened as station:
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))  # the headset's operator acts
         port = station.transport.address[1]
         proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
@@ -114,6 +159,9 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
         link = station.transport.stats
         out: dict[str, Any] = {
             "objects": objects,
+            "objects_source": objects_source,
+            "objects_tracked_at_end": sum(1 for s in station.rig.tracker.update(time.monotonic())
+                                          if s.key.startswith("block_")),
             "rate_hz_target": rate_hz,
             "duration_s": duration_s,
             "goals_sent": goals_sent,
@@ -135,6 +183,10 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
             "duplicate": link.duplicate,
             "malformed": link.malformed,
         }
+        if objects_source == "vision":
+            counts = station.rig.tracker.tracker.counts
+            out.update(detections=counts.detections, object_enters=counts.enters, object_leaves=counts.leaves,
+                       detector_skipped=station.rig.tracker.process.skipped)
         if flood:
             span = (window[1] - window[0]) / 1e9 if send_times else 0.0
             out["flood_updates_per_s"] = len(updates) / span if span else 0.0
