@@ -94,6 +94,13 @@ class ObjectSpec(_Strict):
             raise ValueError("every size must be > 0")
         return v
 
+    @model_validator(mode="after")
+    def _tag_fits(self) -> "ObjectSpec":
+        face = min(self.size[0], self.size[1])
+        if self.tag_size is not None and self.tag_size > face:
+            raise ValueError(f"tag_size {self.tag_size} m is larger than the top face ({face} m)")
+        return self
+
     @property
     def display_name(self) -> str:
         """Human name, defaulting to the key."""

@@ -90,7 +90,6 @@ def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_camera
     cameras = None
     hooks = [cell.close]
     tracker = SimObjectTracker(cell, include_targets=True)  # targets are shown (and recorded) as static objects
-    reset = cell.reset
     if objects == "vision":
         from democollect.sim.vision_tracker import SimVisionTracker
 
@@ -101,9 +100,11 @@ def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_camera
             raise RecipeError(f"{recipe.source or recipe.name}: --objects vision: {err}") from None
         hooks.insert(0, tracker.close)
 
-        def reset(seed: int | None = None) -> None:
-            cell.reset(seed=seed)
-            tracker.reset()
+    def reset_scene(seed: int) -> None:
+        cell.reset(seed=seed)
+        if objects == "vision":
+            tracker.reset()  # the objects were placed anew: every one must enter again
+
     if recipe.cameras and with_cameras:
         from democollect.sim.camera_process import SimCameraProcess, workcell_snapshot
 
@@ -114,7 +115,7 @@ def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_camera
         backend=cell.robot,
         tracker=tracker,
         cameras=cameras,
-        reset_scene=lambda s: reset(seed=s),
+        reset_scene=reset_scene,
         success=cell.is_success,
         success_details=cell.success_details,
         close_hooks=hooks,

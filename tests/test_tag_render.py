@@ -89,3 +89,18 @@ def test_apriltag_refinement_offset_matches_cornersubpix(recipe):
     corners, ids, _ = cv2.aruco.ArucoDetector(tags_mod._dictionary(), params).detectMarkers(grey)
     subpix = corners[0].reshape(4, 2)
     assert np.max(np.abs((ours - subpix).mean(axis=0))) < 0.2
+
+
+def test_tag_map_of_the_recipe(recipe):
+    from democollect.recipes import RecipeError, parse_recipe
+
+    tags = tag_map(recipe)
+    assert {i: e.key for i, e in tags.items()} == {0: "block_1", 1: "block_2"}
+    assert tags[0].size == pytest.approx(0.03) and tags[0].name == "red block"
+    assert np.allclose(tags[0].tag_in_object.position, [0, 0, 0.02])
+    data = recipe.model_dump(mode="json", exclude={"source"})
+    data["objects"][0]["tag_size"] = 0.05
+    with pytest.raises(RecipeError, match="larger than the top face"):
+        parse_recipe(data)
+    data["objects"][0]["tag_size"] = 0.036
+    assert tag_map(parse_recipe(data))[0].size == 0.036

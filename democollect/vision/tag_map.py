@@ -45,9 +45,7 @@ def tag_fraction(obj: ObjectSpec) -> float:
 def tag_map(recipe: Recipe) -> dict[int, TagEntry]:
     """Tag id -> entry, for every object of the recipe."""
     out = {}
-    for o in recipe.objects:
-        if tag_size(o) > min(o.size[0], o.size[1]):
-            raise ValueError(f"objects.{o.key}.tag_size {o.tag_size} is larger than its top face")
+    for o in recipe.objects:  # the recipe checked that each tag fits its top face
         out[o.apriltag_id] = TagEntry(
             o.apriltag_id, o.key, tag_size(o), Pose([0.0, 0.0, o.size[2] / 2.0]), o.type, o.name, tuple(o.color)
         )
