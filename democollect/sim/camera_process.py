@@ -7,6 +7,9 @@ holds a replica of the workcell, poses it, renders each camera and JPEG-encodes 
 image. At most one snapshot is in flight; a snapshot offered while the child is busy is
 skipped (the frame rate drops, the loop does not). Frames carry the time of the snapshot
 they show, so they line up with the recorded robot state.
+
+With `detect` the child also finds the AprilTags in its renders and sends back object
+detections instead of images: that is the sim's vision object source (sim/vision_tracker.py).
 """
 
 from __future__ import annotations
