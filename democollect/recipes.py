@@ -81,6 +81,9 @@ class ObjectSpec(_Strict):
     mass: Positive = 0.05
     friction: Positive = 1.0
     apriltag_id: Annotated[int, Field(ge=0)]
+    tag_size: Positive | None = Field(
+        default=None, description="edge of the tag's black square on the top face (m); default 3/4 of the face"
+    )
     pose: PoseSpec
     randomize: Randomization = Randomization()
 
@@ -92,6 +95,13 @@ class ObjectSpec(_Strict):
         if any(x <= 0 for x in v):
             raise ValueError("every size must be > 0")
         return v
+
+    @model_validator(mode="after")
+    def _tag_fits(self) -> "ObjectSpec":
+        face = min(self.size[0], self.size[1])
+        if self.tag_size is not None and self.tag_size > face:
+            raise ValueError(f"tag_size {self.tag_size} m is larger than the top face ({face} m)")
+        return self
 
     @property
     def display_name(self) -> str:

@@ -42,19 +42,26 @@ class Rig:
             hook()
 
 
-def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False) -> Rig:
+OBJECT_SOURCES = ("truth", "vision")
+
+
+def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False,
+             objects: str = "truth") -> Rig:
     """Build the rig the recipe's backend asks for (robots/registry.py knows the backends).
 
     `cameras=False`: none (nothing is recorded). `lockstep_cameras`: sim cameras render
-    every frame due, the loop waiting for them (for runs on a sim clock).
+    every frame due, the loop waiting for them (for runs on a sim clock). `objects`: in the
+    sim, "truth" (the simulator's poses) or "vision" (the tag tracker on rendered images).
     """
+    if objects not in OBJECT_SOURCES:
+        raise RecipeError(f"objects must be one of {', '.join(OBJECT_SOURCES)}, not {objects!r}")
     entry = backend_entry(recipe.robot.backend)
     if cameras:
         _check_cameras(recipe, entry.simulated)
     hand = make_hand(recipe.hand) if recipe.hand is not None else None  # first: a port in use fails early
     try:
         if entry.simulated:
-            rig = _make_sim_rig(recipe, seed, cameras, lockstep_cameras)  # the sim shows no hand: bends are recorded
+            rig = _make_sim_rig(recipe, seed, cameras, lockstep_cameras, objects)  # the sim shows no hand: bends are recorded
         else:
             # A backend whose end effector is the five-finger hand drives it (and its gripper) itself.
             context = {"hand": hand} if hand is not None and recipe.robot.hand == "five_finger" else {}
@@ -90,31 +97,51 @@ class _NoObjects:
         return []
 
 
-def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_cameras: bool) -> Rig:
+def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_cameras: bool, objects: str) -> Rig:
     from democollect.sim.workcell import Workcell  # lazy: pybullet
 
     cell = Workcell(recipe, seed=seed)
     cameras = None
     hooks = [cell.close]
+    from democollect.sim.tracker import SimObjectTracker
+
+    tracker = SimObjectTracker(cell, include_targets=True)  # targets are shown (and recorded) as static objects
+    if objects == "vision":
+        from democollect.sim.vision_tracker import SimVisionTracker
+
+        try:
+            tracker = SimVisionTracker(cell, recipe, lockstep=lockstep_cameras)
+        except ValueError as err:
+            cell.close()
+            raise RecipeError(f"{recipe.source or recipe.name}: --objects vision: {err}") from None
+        hooks.insert(0, tracker.close)
+
+    def reset_scene(seed: int) -> None:
+        cell.reset(seed=seed)
+        if objects == "vision":
+            tracker.reset()  # the objects were placed anew: every one must enter again
+
     if recipe.cameras and with_cameras:
         from democollect.sim.camera_process import SimCameraProcess, workcell_snapshot
 
         cameras = SimCameraProcess(recipe, lambda: workcell_snapshot(cell), lockstep=lockstep_cameras)
         hooks.insert(0, cameras.close)
-    return sim_rig(cell, cameras=cameras, close_hooks=hooks)
+    return sim_rig(cell, cameras=cameras, tracker=tracker, reset_scene=reset_scene, close_hooks=hooks)
 
 
 def sim_rig(cell, *, backend: RobotBackend | None = None, cameras: CameraSource | None = None,
+            tracker: ObjectTracker | None = None, reset_scene: Callable[[int], None] | None = None,
             close_hooks: list[Callable[[], None]] | None = None) -> Rig:
-    """The rig of a pybullet workcell: its robot (or `backend` standing in for it), ground truth, success."""
+    """The rig of a pybullet workcell: its robot (or `backend` standing in for it), success, and by default
+    ground truth for the objects (targets included, shown and recorded as static objects)."""
     from democollect.sim.tracker import SimObjectTracker
 
     return Rig(
         recipe=cell.recipe,
         backend=backend if backend is not None else cell.robot,
-        tracker=SimObjectTracker(cell, include_targets=True),  # targets are shown (and recorded) as static objects
+        tracker=tracker if tracker is not None else SimObjectTracker(cell, include_targets=True),
         cameras=cameras,
-        reset_scene=lambda s: cell.reset(seed=s),
+        reset_scene=reset_scene if reset_scene is not None else (lambda s: cell.reset(seed=s)),
         success=cell.is_success,
         success_details=cell.success_details,
         close_hooks=close_hooks if close_hooks is not None else [],
