@@ -141,8 +141,17 @@ def main() -> None:
 # --- sim -----------------------------------------------------------------------------------
 
 
+_OBJECTS_HELP = "sim: where the objects come from: truth (the simulator's poses) or vision (the AprilTag tracker on the recipe's cameras)"
+
+
+def _objects_option(f):
+    return click.option("--objects", type=click.Choice(["truth", "vision"]), default="truth", show_default=True,
+                        help=_OBJECTS_HELP)(f)
+
+
 @main.command("sim")
 @_recipe_options
+@_objects_option
 @click.option("--operator", default="scripted", show_default=True)
 @click.option("--episodes", default=20, show_default=True, type=click.IntRange(min=1))
 @click.option("--seed", default=0, show_default=True, type=int)
@@ -152,12 +161,13 @@ def main() -> None:
 @click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
               help="what the simulated headset speaks (openvr: the reference app's text protocol)")
 @click.option("--json", "as_json", is_flag=True, help="print one JSON object")
-def sim_cmd(recipe: Recipe, operator: str, episodes: int, seed: int, rate_hz: float | None, out_dir: Path | None,
-            protocol: str, as_json: bool) -> None:
+def sim_cmd(recipe: Recipe, objects: str, operator: str, episodes: int, seed: int, rate_hz: float | None,
+            out_dir: Path | None, protocol: str, as_json: bool) -> None:
     """Run a simulated operator on the sim: the station core on the sim clock, as fast as possible."""
     from democollect.session import run_sim
 
-    result = run_sim(recipe, operator, episodes, seed, rate_hz=rate_hz, out_dir=out_dir, protocol=protocol)
+    result = run_sim(recipe, operator, episodes, seed, rate_hz=rate_hz, out_dir=out_dir, protocol=protocol,
+                     objects=objects)
     if as_json:
         _echo_json(result)
         return
@@ -179,6 +189,7 @@ def _station_options(f):
     f = click.option("--protocol", type=click.Choice(["auto", "v1", "openvr"]), default="auto", show_default=True,
                      help="what the headset speaks: auto (told by its first datagram), v1, or openvr (the reference "
                           "Unity app's text protocol); with --headset sim, openvr makes the simulated headset speak it")(f)
+    f = _objects_option(f)
     return _recipe_options(f)
 
 
@@ -201,13 +212,13 @@ def _listening(host: str) -> Callable[[tuple[str, int]], None]:
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(recipe, headset, protocol, operator, seed, port, host, duration, episodes, as_json) -> None:
+def teleop_cmd(recipe, objects, headset, protocol, operator, seed, port, host, duration, episodes, as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
-                        on_listening=_listening(host), protocol=protocol)
+                        on_listening=_listening(host), protocol=protocol, objects=objects)
     if as_json:
         _echo_json(result)
     else:
@@ -228,8 +239,8 @@ def teleop_cmd(recipe, headset, protocol, operator, seed, port, host, duration, 
               help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
 @click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, headset, protocol, operator, seed, port, host, episodes, out_dir, time_limit, reset_time,
-               dataset_dir, repo_id, live_port, live_host, as_json) -> None:
+def record_cmd(recipe, objects, headset, protocol, operator, seed, port, host, episodes, out_dir, time_limit,
+               reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
@@ -271,7 +282,7 @@ def record_cmd(recipe, headset, protocol, operator, seed, port, host, episodes, 
                 recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
                 host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit,
                 reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
-                on_listening=on_listening, protocol=protocol, live=live,
+                on_listening=on_listening, protocol=protocol, objects=objects, live=live,
             )
     finally:
         if live is not None:

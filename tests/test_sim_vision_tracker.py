@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -81,3 +83,16 @@ def test_rig_with_vision_objects():
     no_cams = load_recipe("pick_place")
     with pytest.raises(RecipeError, match="no sim cameras"):
         make_rig(no_cams, objects="vision")
+
+
+def test_objects_vision_reaches_the_rig_from_the_command_line() -> None:
+    """`--objects vision` is passed down to the rig: a recipe with no camera is refused with a clear error."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
+    out = subprocess.run([sys.executable, "-m", "democollect.cli", "sim", "--task", "pick_place", "--objects", "vision",
+                          "--episodes", "1", "--json"], capture_output=True, text=True, timeout=120, env=env)
+    assert out.returncode == 1, out.stderr
+    assert "--objects vision" in out.stderr and "no sim cameras" in out.stderr and "Traceback" not in out.stderr

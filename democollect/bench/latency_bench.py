@@ -92,7 +92,7 @@ def with_vision_camera(recipe: Recipe) -> Recipe:
 def _vision_station(recipe: Recipe, port: int) -> Iterator[Any]:
     """A wall-clock UDP station whose objects come from the tag tracker on rendered images.
 
-    Assembled here because `session.open_station` does not take the object source yet.
+    Assembled here rather than by `session.open_station(objects="vision")`: the bench needs no recording cameras.
     """
     from democollect.core.clock import WallClock
     from democollect.core.station import StationCore

@@ -35,6 +35,7 @@ def _session(
     should_stop: Callable[[], bool] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
     protocol: str = "auto",
+    objects: str = "truth",
 ) -> tuple[SessionSummary, dict]:
     """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures.
 
@@ -46,7 +47,8 @@ def _session(
     sim_headset = config.headset == "sim"
     if sim_headset:
         host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
-    with open_station(recipe, seed=config.seed, host=host, port=port, protocol=protocol, on_notice=on_event) as station:
+    with open_station(recipe, seed=config.seed, host=host, port=port, protocol=protocol, on_notice=on_event,
+                      objects=objects) as station:
         if on_listening is not None and not sim_headset:
             on_listening(station.transport.address)
         manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
@@ -110,18 +112,20 @@ def run_record(
     on_manager: Callable[[EpisodeManager], None] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
     protocol: str = "auto",
+    objects: str = "truth",
     live: RecordSink | None = None,
 ) -> SessionSummary:
     """Record episodes to MCAP files in out_dir/<task>/.
 
-    `protocol`: what the headset speaks; `live`: also serve every recorded message there.
+    `protocol`: what the headset speaks; `objects`: "truth" or "vision" (sim); `live`: also serve every
+    recorded message there.
     """
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
         auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True, live=live,
     )
     summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening,
-                              protocol=protocol)
+                              protocol=protocol, objects=objects)
     return summary
 
 
@@ -137,6 +141,7 @@ def run_teleop(
     on_event: Callable[[str], None] | None = None,
     on_listening: Callable[[tuple[str, int]], None] | None = None,
     protocol: str = "auto",
+    objects: str = "truth",
 ) -> dict:
     """Run the loop without recording; with a simulated headset, count episode successes."""
     import time
@@ -148,7 +153,7 @@ def run_teleop(
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
     summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening,
-                             protocol=protocol)
+                             protocol=protocol, objects=objects)
     kept = summary.kept
     successes = sum(1 for e in kept if e.label == "success")
     return {
@@ -178,6 +183,7 @@ def run_sim(
     out_dir: Path | None = None,
     time_limit_s: float | None = None,
     protocol: str = "v1",
+    objects: str = "truth",
 ) -> dict:
     """Run `episodes` operator episodes (layouts seed, seed+1, ...) on the sim clock.
 
@@ -199,7 +205,7 @@ def run_sim(
     config = sim_run_config(episodes, seed, operator, out_dir, time_limit_s)
     started = time.perf_counter()
     with open_sim_station(recipe, seed=seed, operator=operator, rate_hz=rate, cameras=record,
-                          protocol=protocol) as (station, headset):
+                          protocol=protocol, objects=objects) as (station, headset):
         manager = EpisodeManager(station, config, on_event=on_event)
         headset.terminal = ManagerTerminal(manager)  # an openvr headset works the episode from the terminal
         summary = manager.run()

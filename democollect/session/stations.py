@@ -38,18 +38,20 @@ def openvr_options(recipe: Recipe) -> dict:
 
 @contextmanager
 def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT,
-                 protocol: str = "auto", on_notice: Callable[[str], None] | None = None) -> Iterator[StationCore]:
+                 protocol: str = "auto", on_notice: Callable[[str], None] | None = None,
+                 objects: str = "truth") -> Iterator[StationCore]:
     """A ready station core on the wall clock and a bound UDP link; closes everything on exit.
 
     `protocol`: what the headset speaks ("auto": told by its first datagram, "v1",
     "openvr"); `on_notice` hears which one once a headset is heard (link/station_link.py).
+    `objects`: where a sim rig's objects come from ("truth" or "vision", rig.make_rig).
     The port is bound first: a port in use fails at once, before hardware is set up.
     """
     with ExitStack() as stack:
         endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
                                on_notice=on_notice)
         stack.callback(endpoint.close)
-        rig = make_rig(recipe, seed=seed)
+        rig = make_rig(recipe, seed=seed, objects=objects)
         stack.callback(rig.close)
         yield StationCore(rig, endpoint, WallClock())
 
@@ -57,7 +59,7 @@ def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int
 @contextmanager
 def open_sim_station(recipe: Recipe, seed: int = 0, operator: str = "scripted",
                      rate_hz: float | None = None, cameras: bool = False,
-                     protocol: str = "v1") -> Iterator[tuple[StationCore, object]]:
+                     protocol: str = "v1", objects: str = "truth") -> Iterator[tuple[StationCore, object]]:
     """A station core on a sim clock, with a simulated headset on the other end of an in-process link.
 
     Yields (core, headset); the headset's frames are timers of the core's clock, so
@@ -81,7 +83,7 @@ def open_sim_station(recipe: Recipe, seed: int = 0, operator: str = "scripted",
     with ExitStack() as stack:
         stack.callback(station_end.close)
         stack.callback(headset_end.close)
-        rig = make_rig(recipe, seed=seed, cameras=cameras, lockstep_cameras=True)
+        rig = make_rig(recipe, seed=seed, cameras=cameras, lockstep_cameras=True, objects=objects)
         stack.callback(rig.close)
         core = StationCore(rig, station_end, clock)
         headset = SimulatedHeadset(recipe, station_end.address, operator=operator, rate_hz=rate_hz, seed=seed,
