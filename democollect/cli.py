@@ -190,6 +190,8 @@ def _station_options(f):
                      help="what the headset speaks: auto (told by its first datagram), v1, or openvr (the reference "
                           "Unity app's text protocol); with --headset sim, openvr makes the simulated headset speak it")(f)
     f = _objects_option(f)
+    f = click.option("--realtime", is_flag=True,
+                     help="run the loop thread at real-time priority (SCHED_FIFO; needs root or CAP_SYS_NICE)")(f)
     return _recipe_options(f)
 
 
@@ -212,13 +214,14 @@ def _listening(host: str) -> Callable[[tuple[str, int]], None]:
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(recipe, objects, headset, protocol, operator, seed, port, host, duration, episodes, as_json) -> None:
+def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, duration, episodes,
+               as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
-                        on_listening=_listening(host), protocol=protocol, objects=objects)
+                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime)
     if as_json:
         _echo_json(result)
     else:
@@ -239,8 +242,8 @@ def teleop_cmd(recipe, objects, headset, protocol, operator, seed, port, host, d
               help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
 @click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, objects, headset, protocol, operator, seed, port, host, episodes, out_dir, time_limit,
-               reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
+def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, episodes, out_dir,
+               time_limit, reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
@@ -282,7 +285,7 @@ def record_cmd(recipe, objects, headset, protocol, operator, seed, port, host, e
                 recipe, headset=headset, operator=operator or ("scripted" if headset == "sim" else "human"), seed=seed,
                 host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit,
                 reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
-                on_listening=on_listening, protocol=protocol, objects=objects, live=live,
+                on_listening=on_listening, protocol=protocol, objects=objects, live=live, realtime=realtime,
             )
     finally:
         if live is not None:
@@ -609,16 +612,19 @@ def bench_tracker_cmd(recipe: Recipe, frames: int, seed: int, as_json: bool) -> 
 @click.option("--flood", is_flag=True, help="send as fast as the station answers")
 @click.option("--objects-source", type=click.Choice(["truth", "vision"]), default="truth", show_default=True,
               help="vision: the tag tracker on a static camera's rendered images")
+@click.option("--load", default=0, show_default=True, type=click.IntRange(min=0),
+              help="busy processes to run beside the station and the headset for the whole run")
+@click.option("--realtime", is_flag=True, help="run the station's loop thread at real-time priority")
 @click.option("--json", "as_json", is_flag=True)
-def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool, objects_source: str,
-                      as_json: bool) -> None:
+def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool, objects_source: str, load: int,
+                      realtime: bool, as_json: bool) -> None:
     """Simulated headset over loopback: rates, latencies, losses (beside the headset's own)."""
     from democollect.bench.latency_bench import bench_latency
 
     try:
         with _working("bench latency", duration, enabled=not as_json):
             result = bench_latency(objects=objects, rate_hz=rate_hz, duration_s=duration, flood=flood,
-                                   objects_source=objects_source)
+                                   objects_source=objects_source, load=load, realtime=realtime)
     except ValueError as err:  # a bad figure given on the command line
         raise DemocollectError(str(err)) from None
     _bench_out("bench latency", result, as_json)

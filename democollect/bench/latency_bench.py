@@ -16,6 +16,7 @@ from typing import Any, Iterator
 
 import numpy as np
 
+from democollect.core.realtime import realtime_priority
 from democollect.link.messages import EpisodeState, EpisodeStatus
 from democollect.recipes import Recipe, load_recipe, parse_recipe
 
@@ -107,13 +108,52 @@ def _vision_station(recipe: Recipe, port: int) -> Iterator[Any]:
         yield StationCore(rig, endpoint, WallClock())
 
 
+def _busy(stop: Any) -> None:
+    """Child process body: spin until told to stop (machine load, as a camera driver or encoder makes)."""
+    x = 0
+    while not stop.is_set():
+        for _ in range(100_000):
+            x += 1
+
+
+@contextmanager
+def _load(n: int) -> Iterator[None]:
+    """n busy processes for the duration of the block."""
+    ctx = mp.get_context("spawn")
+    stop = ctx.Event()
+    procs = [ctx.Process(target=_busy, args=(stop,), name=f"bench-load-{i}", daemon=True) for i in range(n)]
+    for p in procs:
+        p.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        for p in procs:
+            p.join(timeout=5.0)
+            if p.is_alive():
+                p.kill()
+
+
 def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 20.0, flood: bool = False,
-                  objects_source: str = "truth") -> dict[str, Any]:
+                  objects_source: str = "truth", load: int = 0, realtime: bool = False) -> dict[str, Any]:
     """Run the station against a headset process; the figures of issue 3.
 
     `objects_source` "vision": the objects come from the tag tracker on a static camera's
-    rendered images (detection in its own process), not from the simulator.
+    rendered images (detection in its own process), not from the simulator. `load`: that
+    many busy processes run beside the station and the headset for the whole run.
+    `realtime`: the station's loop thread runs at real-time priority (core/realtime.py).
     """
+    if load < 0:
+        raise ValueError(f"--load must be >= 0, got {load}")
+    with ExitStack() as stack:
+        stack.enter_context(_load(load))
+        granted = stack.enter_context(realtime_priority()) if realtime else None
+        out = _bench_latency(objects, rate_hz, duration_s, flood, objects_source)
+    out.update(load_processes=load, realtime=granted)
+    return out
+
+
+def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool, objects_source: str) -> dict[str, Any]:
     from democollect.session import open_station
 
     recipe = recipe_with_objects(objects)

@@ -71,6 +71,7 @@ class SessionConfig:
     reset_time_s: float | None = None
     record: bool = True  # False: run the lifecycle and labels without writing files (teleop)
     live: RecordSink | None = None  # also serve each recorded message live (episodes.live_view.LiveView)
+    realtime: bool = False  # the loop thread at real-time priority (core/realtime.py)
 
 
 @dataclass

@@ -12,9 +12,12 @@ what differs is its clock and its transport:
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
-from typing import Callable
+from typing import Callable, ContextManager
 
+from democollect.core.realtime import realtime_priority
 from democollect.core.station import StationCore
 from democollect.link.endpoint import STATION_PORT
 from democollect.link.messages import EpisodeStatus
@@ -58,13 +61,30 @@ def _session(
             headset_protocol = "openvr" if protocol == "openvr" else "v1"
             with sim_headset_thread(recipe, station, config.operator, config.seed, protocol=headset_protocol,
                                     terminal=ManagerTerminal(manager)) as sim:
-                summary = manager.run()
+                with _loop_priority(config, on_event):
+                    summary = manager.run()
                 headset_report = sim.report().to_dict()
         else:
-            summary = manager.run()
+            with _loop_priority(config, on_event):
+                summary = manager.run()
             headset_report = {}
         loop = _loop_figures(station, headset_report)
     return summary, loop
+
+
+def _loop_priority(config: SessionConfig, on_event: Callable[[str], None] | None) -> ContextManager:
+    """Real-time priority for this (the loop's) thread when the config asks; threads started later stay normal."""
+    if not config.realtime:
+        return nullcontext()
+
+    @contextmanager
+    def raised() -> Iterator[None]:
+        with realtime_priority() as granted:
+            if on_event is not None:
+                on_event(f"loop thread at {granted}")
+            yield
+
+    return raised()
 
 
 class ManagerTerminal:
@@ -114,15 +134,17 @@ def run_record(
     protocol: str = "auto",
     objects: str = "truth",
     live: RecordSink | None = None,
+    realtime: bool = False,
 ) -> SessionSummary:
     """Record episodes to MCAP files in out_dir/<task>/.
 
     `protocol`: what the headset speaks; `objects`: "truth" or "vision" (sim); `live`: also serve every
-    recorded message there.
+    recorded message there; `realtime`: the loop thread at real-time priority.
     """
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
         auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True, live=live,
+        realtime=realtime,
     )
     summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening,
                               protocol=protocol, objects=objects)
@@ -142,6 +164,7 @@ def run_teleop(
     on_listening: Callable[[tuple[str, int]], None] | None = None,
     protocol: str = "auto",
     objects: str = "truth",
+    realtime: bool = False,
 ) -> dict:
     """Run the loop without recording; with a simulated headset, count episode successes."""
     import time
@@ -149,7 +172,7 @@ def run_teleop(
     end = None if duration_s is None else time.monotonic() + duration_s
     config = SessionConfig(
         out_dir=Path("."), episodes=episodes, operator=operator, seed=seed, headset=headset,
-        auto_start=headset == "sim", record=False,
+        auto_start=headset == "sim", record=False, realtime=realtime,
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
     summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening,
