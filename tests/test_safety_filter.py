@@ -94,8 +94,8 @@ def test_speed_limits_rate_limit_a_far_goal() -> None:
 
 def test_gripper_speed_limited_and_width_clipped() -> None:
     f = engaged(max_gripper_speed=0.1)
-    d = f.on_goal(START, 0.5, 0.101, 1)  # beyond the gripper's 8 cm: clipped
-    assert d.goal_width == 0.5 and d.target_width == 0.08
+    d = f.on_goal(START, 0.0805, 0.101, 1)  # half a millimetre beyond the gripper's 8 cm: clipped
+    assert d.goal_width == 0.0805 and d.target_width == 0.08
     assert d.command_width == pytest.approx(0.04 + 0.1 * 0.1)  # 0.1 s at 0.1 m/s (dt capped at 0.1 s)
     assert d.outcome == "limited"
 
@@ -251,3 +251,23 @@ def test_recipe_round_trip() -> None:
     f = SafetyFilter(r.workspace, r.safety, r.robot.gripper_max_width)
     f.reset(START, 0.0, 0.0)
     assert f.wall_names[0] == "box.x_min" and f.polytope.n == 12 and f.mode == "reject"
+
+
+@pytest.mark.parametrize("width", [-1.0, -0.0011, 0.0815, 10.0])
+def test_an_out_of_range_gripper_width_is_rejected_not_reinterpreted(width: float) -> None:
+    f = engaged()
+    before = f.command
+    d = f.on_goal(START, width, 1.0, seq=5)
+    assert d.outcome == "rejected_invalid" and "outside 0..0.08" in d.reason
+    assert f.command[1] == before[1]  # the gripper keeps its command: -1 does not close it, 10 does not open it
+    assert f.command[0].distance(before[0]) < 1e-9
+
+
+@pytest.mark.parametrize("width, taken", [(-0.0005, 0.0), (0.0805, 0.08), (0.03, 0.03)])
+def test_a_width_just_past_the_range_is_rounding_and_is_clipped(width: float, taken: float) -> None:
+    f = engaged()
+    d = f.on_goal(START, width, 1.0, seq=5)
+    assert d.outcome != "rejected_invalid"
+    for i in range(1, 40):  # the gripper's approach at its speed limit
+        f.tick(1.0 + 0.1 * i)
+    assert f.command[1] == pytest.approx(taken)

@@ -186,7 +186,7 @@ def run_operator(seed: int, mode: str, steps: int) -> tuple[SafetyFilter, Checke
                 gp = gp + 0.3 * (attractor - gp) * rng.random() + rng.normal(0, scale, 3)
                 angle = pick(rng, [0.02, 0.3, 1.0, 3.0], [0.4, 0.35, 0.2, 0.05]) * rng.random()
                 gq = qmul(gq, axis_angle(rng, angle))
-                if rng.random() < 0.9:  # widths beyond 0..max are sent too: they must be clipped
+                if rng.random() < 0.9:  # widths beyond 0..max are sent too: they are rejected, never applied
                     gw = float(np.clip(gw + rng.normal(0, 0.02), -0.02, 0.12))
                 else:
                     gw = float(rng.uniform(-0.02, 0.12))
@@ -326,8 +326,8 @@ def test_rate_limited_approach_keeps_the_limits_and_arrives(seed: int, mode: str
     offset *= rng.random() * reach / np.abs(offset).max()
     angle = float(rng.random() * min(0.9 * f.jumps.jump_angle, math.radians(safety.max_angular_speed_deg) * budget))
     goal = Pose(centre + offset, qmul(q0, axis_angle(rng, angle)))
-    w0 = float(rng.uniform(-0.01, GRIPPER_MAX + 0.01))
-    w1 = w0 + float(rng.uniform(-1, 1)) * safety.max_gripper_speed * budget
+    w0 = float(rng.uniform(0.0, GRIPPER_MAX))  # widths out of range are rejected (test_safety_filter.py)
+    w1 = min(max(w0 + float(rng.uniform(-1, 1)) * safety.max_gripper_speed * budget, 0.0), GRIPPER_MAX)
     f.reset(start, w0, 0.0)
     f.on_goal(start, w0, 0.0, 0)
     d = f.on_goal(goal, w1, 0.0, 1)

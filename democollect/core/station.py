@@ -54,6 +54,7 @@ _OUTCOME_FEEDBACK: dict[Outcome, tuple[GoalStatus, BlockReason]] = {
     Outcome.REJECTED_JUMP: (GoalStatus.BLOCKED, BlockReason.JUMP),
     Outcome.HELD_LINK_LOST: (GoalStatus.BLOCKED, BlockReason.LINK),
     Outcome.HELD_PAUSED: (GoalStatus.BLOCKED, BlockReason.PAUSED),
+    Outcome.REJECTED_INVALID: (GoalStatus.BLOCKED, BlockReason.INVALID),
 }
 
 

@@ -42,6 +42,7 @@ class BlockReason(IntEnum):
     PAUSED = 4  # the operator paused control
     LINK = 5  # goals arrived too late (liveness hold / deadman)
     NOT_READY = 6  # station not accepting goals (resetting, saving ...)
+    INVALID = 7  # goal not finite, or gripper width outside 0..max: rejected, never reinterpreted
     OTHER = 255
 
 

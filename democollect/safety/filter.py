@@ -43,7 +43,7 @@ class Outcome(StrEnum):
     CLAMPED = "clamped"  # goal (or the path to it) crosses a wall; the command stops at the last safe pose
     REJECTED_WALL = "rejected_wall"  # goal crosses a wall (mode reject); the last safe goal stays
     REJECTED_JUMP = "rejected_jump"  # goal jumped (or is far from the held pose); holding until re-engaged
-    REJECTED_INVALID = "rejected_invalid"  # goal not finite; ignored
+    REJECTED_INVALID = "rejected_invalid"  # goal not finite, or its gripper width out of range; ignored
     HELD_LINK_LOST = "held_link_lost"  # no goal for link_timeout: holding
     HELD_PAUSED = "held_paused"  # paused, or a goal arrived while paused: holding
     UNPAUSED = "unpaused"  # pause released: holding until re-engaged
@@ -65,6 +65,8 @@ STATES = tuple(s.value for s in FilterState)
 
 #: A goal counts as 'limited' when the command is this far behind it (in seconds at the limits).
 LAG_S = 0.05
+#: m a goal's gripper width may lie outside 0..max and still be taken (clipped): rounding, not intent.
+WIDTH_TOLERANCE = 0.001
 
 
 def _json_float(x: float | None) -> float | None:
@@ -228,12 +230,12 @@ class SafetyFilter:
         self._require()
         now_s = self._now(now_s)
         self._seq = int(seq)
-        if not (all(map(math.isfinite, goal.position.tolist())) and math.isfinite(gripper_width)):
+        invalid = self._invalid_goal(goal, gripper_width)
+        if invalid is not None:  # never reinterpreted: a width of -1 must not close the gripper
             self._advance(now_s)
             held = self._target
             assert held is not None
-            reason = "goal position or width is not finite"
-            return self._decision(now_s, Outcome.REJECTED_INVALID, reason, held, None, goal, float(gripper_width))
+            return self._decision(now_s, Outcome.REJECTED_INVALID, invalid, held, None, goal, float(gripper_width))
         raw_width = float(gripper_width)
         g = Config.from_pose(goal, self._clip_width(raw_width))
         prefix = ""
@@ -342,6 +344,15 @@ class SafetyFilter:
         if not math.isfinite(now_s):
             raise ValueError(f"now_s must be finite, got {now_s}")
         return now_s
+
+    def _invalid_goal(self, goal: Pose, gripper_width: float) -> str | None:
+        """Why a goal is not one to act on (None: it is)."""
+        if not (all(map(math.isfinite, goal.position.tolist())) and math.isfinite(gripper_width)):
+            return "goal position or width is not finite"
+        if not -WIDTH_TOLERANCE <= gripper_width <= self.gripper_max_width + WIDTH_TOLERANCE:
+            return (f"gripper width {gripper_width:.4g} m is outside 0..{self.gripper_max_width:.4g} m: "
+                    "goal rejected, not reinterpreted")
+        return None
 
     def _clip_width(self, w: float) -> float:
         return min(max(float(w), 0.0), self.gripper_max_width)
