@@ -141,11 +141,12 @@ def main() -> None:
 # --- sim -----------------------------------------------------------------------------------
 
 
-_OBJECTS_HELP = "sim: where the objects come from: truth (the simulator's poses) or vision (the AprilTag tracker on the recipe's cameras)"
+_OBJECTS_HELP = ("where the objects come from: truth (the simulator's poses) or vision (the AprilTag tracker on the "
+                 "recipe's cameras); auto: vision when a recipe camera can read the tags, else truth")
 
 
 def _objects_option(f):
-    return click.option("--objects", type=click.Choice(["truth", "vision"]), default="truth", show_default=True,
+    return click.option("--objects", type=click.Choice(["auto", "truth", "vision"]), default="auto", show_default=True,
                         help=_OBJECTS_HELP)(f)
 
 

@@ -254,6 +254,7 @@ class CameraSpec(_Strict):
     position: Vec3
     look_at: Vec3
     up: Vec3 = [0.0, 0.0, 1.0]
+    record: bool = Field(default=True, description="record its frames; false: a camera for tag detection only")
 
     @model_validator(mode="before")
     @classmethod
@@ -308,8 +309,38 @@ def _camera_models() -> tuple[type[CameraSpec], ...]:
     return tuple(_CAMERA_KINDS[k].settings_model for k in sorted(_CAMERA_KINDS))
 
 
-# OpenCV and RealSense cameras are not implemented yet: they register when they are.
+class OpenCVCameraSpec(CameraSpec):
+    """A USB webcam, a video file or a stream, read through cv2.VideoCapture (vision/cameras/opencv_camera.py).
+
+    `camera_matrix` / `dist_coeffs`: from a calibration (OpenCV convention); without them
+    the intrinsics are the nominal pinhole of `fov_deg`, as for a sim camera.
+    """
+
+    kind: Literal["opencv"] = "opencv"
+    device: int | str = Field(description="device index (/dev/videoN) or a video file / stream URL")
+    camera_matrix: list[list[float]] | None = None
+    dist_coeffs: list[float] = [0.0] * 5
+
+    @field_validator("camera_matrix")
+    @classmethod
+    def _three_by_three(cls, k: list[list[float]] | None) -> list[list[float]] | None:
+        if k is not None and (len(k) != 3 or any(len(row) != 3 for row in k)):
+            raise ValueError("camera_matrix must be 3x3")
+        return k
+
+
+class RealSenseCameraSpec(CameraSpec):
+    """An Intel RealSense colour stream (vision/cameras/realsense_camera.py); intrinsics: the device's."""
+
+    kind: Literal["realsense"] = "realsense"
+    serial_number: str | None = None  # None: the only device plugged in
+    fps: Positive = 30.0
+
+
+# Their implementations: sim/camera_process.py (sim), vision/hardware.py (opencv, realsense).
 register_camera_kind("sim", SimCameraSpec, simulated=True)
+register_camera_kind("opencv", OpenCVCameraSpec)
+register_camera_kind("realsense", RealSenseCameraSpec)
 _Camera = Annotated[SerializeAsAny[CameraSpec], _by_tag("kind", _camera_models, default="sim")]
 
 

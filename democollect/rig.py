@@ -30,6 +30,7 @@ class Rig:
     success_details: Callable[[], list[str]] | None = None  # one line per success condition
     close_hooks: list[Callable[[], None]] = field(default_factory=list)
     hand: Hand | None = None  # the recipe's `hand:` (finger bends go here), else the backend's own
+    detections: Callable[[], list] | None = None  # tag detections folded in by the last tracker update (recorded)
 
     def reset(self, seed: int) -> None:
         """Put the scene back for a new episode (sim: re-randomise; hardware: nothing)."""
@@ -42,7 +43,7 @@ class Rig:
             hook()
 
 
-OBJECT_SOURCES = ("truth", "vision")
+OBJECT_SOURCES = ("truth", "vision", "auto")
 
 
 def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_cameras: bool = False,
@@ -51,11 +52,16 @@ def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_camer
 
     `cameras=False`: none (nothing is recorded). `lockstep_cameras`: sim cameras render
     every frame due, the loop waiting for them (for runs on a sim clock). `objects`: in the
-    sim, "truth" (the simulator's poses) or "vision" (the tag tracker on rendered images).
+    sim, "truth" (the simulator's poses) or "vision" (the tag tracker on rendered images);
+    "auto": vision when a camera of the recipe can read its tags (vision/tag_view.py), else truth.
     """
     if objects not in OBJECT_SOURCES:
         raise RecipeError(f"objects must be one of {', '.join(OBJECT_SOURCES)}, not {objects!r}")
     entry = backend_entry(recipe.robot.backend)
+    if objects == "auto":
+        from democollect.vision.tag_view import default_object_source
+
+        objects = default_object_source(recipe, simulated=entry.simulated)
     if cameras:
         _check_cameras(recipe, entry.simulated)
     hand = make_hand(recipe.hand) if recipe.hand is not None else None  # first: a port in use fails early
@@ -66,8 +72,11 @@ def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_camer
             # A backend whose end effector is the five-finger hand drives it (and its gripper) itself.
             context = {"hand": hand} if hand is not None and recipe.robot.hand == "five_finger" else {}
             backend = make_backend(recipe, **context)
-            # No camera tracker is built for hardware yet: the scene shows the hand only.
-            rig = Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
+            try:
+                rig = _make_hardware_rig(recipe, backend, cameras, objects)
+            except BaseException:
+                backend.close()
+                raise
     except BaseException:
         if hand is not None and hasattr(hand, "close"):
             hand.close()
@@ -88,6 +97,34 @@ def _check_cameras(recipe: Recipe, simulated: bool) -> None:
                 f"{recipe.source or recipe.name}: camera {cam.name!r} is of kind {cam.kind!r}, which {where} "
                 f"cannot provide frames; remove it or run with cameras off"
             )
+
+
+def _make_hardware_rig(recipe: Recipe, backend: RobotBackend, with_cameras: bool, objects: str) -> Rig:
+    """A real robot, and its cameras: recorded (`with_cameras`) and, with vision objects, tracked.
+
+    Hardware has no ground truth: with `objects="truth"` the headset is sent no objects."""
+    record = [c for c in recipe.cameras if c.record] if with_cameras else []
+    detect: list = []
+    if objects == "vision":
+        from democollect.vision.tag_view import MIN_TAG_PX, detection_cameras
+
+        detect = detection_cameras(recipe, simulated=False)
+        if not detect:
+            raise RecipeError(f"{recipe.source or recipe.name}: --objects vision: no opencv or realsense camera "
+                              f"sees the objects' tags at least {MIN_TAG_PX:.0f} px wide at their recipe poses")
+    if not record and not detect:
+        return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
+    from democollect.vision.hardware import HardwareVision
+
+    vision = HardwareVision(recipe, record, detect)  # connects the cameras (CameraError when one cannot)
+    tracker: ObjectTracker = _NoObjects()
+    if detect:
+        from democollect.vision.tracker import TagTracker
+
+        tracker = TagTracker([o.key for o in recipe.objects], source=vision)
+    return Rig(recipe=recipe, backend=backend, tracker=tracker, cameras=vision if record else None,
+               detections=(lambda: vision.recent_detections) if detect else None,
+               close_hooks=[vision.close, backend.close])
 
 
 class _NoObjects:
@@ -121,12 +158,15 @@ def _make_sim_rig(recipe: Recipe, seed: int, with_cameras: bool, lockstep_camera
         if objects == "vision":
             tracker.reset()  # the objects were placed anew: every one must enter again
 
-    if recipe.cameras and with_cameras:
+    if any(c.record for c in recipe.cameras) and with_cameras:
         from democollect.sim.camera_process import SimCameraProcess, workcell_snapshot
 
         cameras = SimCameraProcess(recipe, lambda: workcell_snapshot(cell), lockstep=lockstep_cameras)
         hooks.insert(0, cameras.close)
-    return sim_rig(cell, cameras=cameras, tracker=tracker, reset_scene=reset_scene, close_hooks=hooks)
+    rig = sim_rig(cell, cameras=cameras, tracker=tracker, reset_scene=reset_scene, close_hooks=hooks)
+    if objects == "vision":
+        rig.detections = lambda: tracker.recent_detections
+    return rig
 
 
 def sim_rig(cell, *, backend: RobotBackend | None = None, cameras: CameraSource | None = None,

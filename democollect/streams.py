@@ -91,6 +91,25 @@ def object_states(states: list[ObjectState]) -> dict[str, Any]:
     }
 
 
+def object_detections(detections: list) -> dict[str, Any]:
+    """/objects/detections: the tag detections the tracker folded in (vision.detections.ObjectDetection)."""
+    return {
+        "detections": [
+            {
+                "camera": d.camera,
+                "capture_t_s": float(d.t_s),
+                "tag_id": int(d.tag_id),
+                "key": d.key,
+                "corners": [[float(x), float(y)] for x, y in np.asarray(d.corners, dtype=float).reshape(4, 2)],
+                "reprojection_error_px": float(d.reprojection_error_px),
+                "distance_m": float(d.distance_m),
+                "object_pose": pose_to_dict(d.pose),
+            }
+            for d in detections
+        ]
+    }
+
+
 def object_lifecycle(event: str, key: str, type_: str = "block", size=(0, 0, 0), color=(0, 0, 0, 0), name: str = "") -> dict[str, Any]:
     """/objects/lifecycle: an object entered ("create") or left ("delete") the scene."""
     return {

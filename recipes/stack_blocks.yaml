@@ -66,6 +66,18 @@ cameras:
     fps: 6  # rendered in its own process: ~50 ms a frame on one core
     position: [1.25, 0.0, 0.55]
     look_at: [0.6, 0.0, 0.05]
+  # For the tag tracker (`--objects vision`, the default with this camera): the blocks' 3 cm
+  # tags are ~18 px wide here (`front` sees them ~4 px wide: too small to decode). Not
+  # recorded: a 640x480 TinyRenderer frame costs ~160 ms, in the detector's own process.
+  - name: tags
+    kind: sim
+    width: 640
+    height: 480
+    fov_deg: 60
+    fps: 10
+    position: [0.85, 0.0, 0.45]
+    look_at: [0.55, 0.0, 0.0]
+    record: false
 rates:
   headset_hz: 90
   control_hz: 90

@@ -93,10 +93,11 @@ class Driver:
 
 
 @contextmanager
-def station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> Iterator[tuple[StationCore, Driver]]:
-    """A sim station on loopback and a driver talking to it."""
+def station_and_driver(task: str | Recipe = "pick_place", seed: int = 0,
+                       objects: str = "truth") -> Iterator[tuple[StationCore, Driver]]:
+    """A sim station on loopback and a driver talking to it (`objects`: rig.make_rig's)."""
     recipe = load_recipe(task) if isinstance(task, str) else task
-    with open_station(recipe, seed=seed, host="127.0.0.1", port=0) as station:
+    with open_station(recipe, seed=seed, host="127.0.0.1", port=0, objects=objects) as station:
         driver = Driver(station)
         try:
             yield station, driver

@@ -176,10 +176,10 @@ def test_stored_recipe_keeps_only_the_settings_written() -> None:
 
 
 def test_camera_kinds() -> None:
-    assert camera_kinds() == ["sim"]
+    assert camera_kinds() == ["opencv", "realsense", "sim"]
     data = _stack_blocks(backend="sim_panda")
-    data["cameras"][0]["kind"] = "realsense"
-    assert "cameras.0.kind: no camera kind 'realsense' is implemented (registered: sim)" in _error(data)
+    data["cameras"][0]["kind"] = "kinect"
+    assert "cameras.0.kind: no camera kind 'kinect' is implemented (registered: opencv, realsense, sim)" in _error(data)
     data["cameras"][0].pop("kind")  # the default kind: sim
     data["cameras"][0]["width"] = -5
     assert "cameras.0.width: Input should be greater than 0" in _error(data)

@@ -2,7 +2,7 @@
 
 An episode is recorded through the real station: loopback UDP, the scripted headset of
 tests/loop_harness.py and the pybullet sim (stack_blocks, so the camera channels are in it
-too). The hand pushes through a wall in reject mode and again in clamp mode, goes silent,
+too) with vision objects (so /objects/detections is in it). The hand pushes through a wall in reject mode and again in clamp mode, goes silent,
 and pauses, so the file holds blocked, clamped, held and re-engaged safety decisions.
 """
 
@@ -72,7 +72,7 @@ def invalid_messages(path: Path) -> tuple[list[str], Counter, dict[str, list[dic
 def _record(path: Path) -> None:
     """One episode: pushes through x_max (reject, then clamp), a link silence, a pause."""
     recipe = load_recipe("stack_blocks")
-    with station_and_driver(recipe) as (station, driver):
+    with station_and_driver(recipe, objects="vision") as (station, driver):
         hand = engage(driver)
         start = offset(hand, dz=-0.2)
         driver.run(1.0, lambda t, last: (start.interpolate(hand, max(0.0, 1 - t / 0.8)), 0.06))
@@ -119,8 +119,9 @@ def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_every_message_of_a_recording_validates_against_its_embedded_schema(recording: Path) -> None:
     problems, counts, decisions = invalid_messages(recording)
     cam = load_recipe("stack_blocks").cameras[0].name
-    for topic in [*ALWAYS, ch.camera_image_topic(cam), ch.camera_calibration_topic(cam)]:
+    for topic in [*ALWAYS, ch.OBJECT_DETECTIONS, ch.camera_image_topic(cam), ch.camera_calibration_topic(cam)]:
         assert counts[topic] > 0, f"no {topic} in the recording"
+    assert counts[ch.camera_image_topic("tags")] == 0  # a detection-only camera (record: false) is not recorded
     shown = "\n".join(problems[:20])
     assert not problems, f"{len(problems)} of {sum(counts.values())} messages do not validate:\n{shown}"
 

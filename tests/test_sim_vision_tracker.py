@@ -81,8 +81,31 @@ def test_rig_with_vision_objects():
     with pytest.raises(RecipeError, match="objects must be one of"):
         make_rig(_recipe_with_top_camera(), objects="magic")
     no_cams = load_recipe("pick_place")
-    with pytest.raises(RecipeError, match="no sim cameras"):
+    with pytest.raises(RecipeError, match="no sim camera that can read its tags"):
         make_rig(no_cams, objects="vision")
+
+
+def test_vision_is_the_default_when_a_recipe_camera_can_read_the_tags():
+    from democollect.rig import make_rig
+    from democollect.sim.tracker import SimObjectTracker
+    from democollect.vision.tag_view import MIN_TAG_PX, default_object_source, detection_cameras, tag_pixels
+
+    recipe = load_recipe("stack_blocks")
+    front, tags = (next(c for c in recipe.cameras if c.name == n) for n in ("front", "tags"))
+    assert max(tag_pixels(front, recipe).values()) < MIN_TAG_PX <= min(tag_pixels(tags, recipe).values())
+    assert [c.name for c in detection_cameras(recipe)] == ["tags"] and default_object_source(recipe) == "vision"
+    assert default_object_source(load_recipe("pick_place")) == "truth"  # no camera
+    rig = make_rig(recipe, seed=1, objects="auto")
+    try:
+        assert isinstance(rig.tracker, SimVisionTracker) and rig.tracker.names == ["tags"]
+        assert list(rig.cameras.specs) == ["front"]  # `tags` (record: false) is not recorded
+    finally:
+        rig.close()
+    rig = make_rig(recipe, seed=1, cameras=False, objects="truth")
+    try:
+        assert isinstance(rig.tracker, SimObjectTracker) and rig.detections is None
+    finally:
+        rig.close()
 
 
 def test_objects_vision_reaches_the_rig_from_the_command_line() -> None:
@@ -95,4 +118,4 @@ def test_objects_vision_reaches_the_rig_from_the_command_line() -> None:
     out = subprocess.run([sys.executable, "-m", "democollect.cli", "sim", "--task", "pick_place", "--objects", "vision",
                           "--episodes", "1", "--json"], capture_output=True, text=True, timeout=120, env=env)
     assert out.returncode == 1, out.stderr
-    assert "--objects vision" in out.stderr and "no sim cameras" in out.stderr and "Traceback" not in out.stderr
+    assert "--objects vision" in out.stderr and "no sim camera" in out.stderr and "Traceback" not in out.stderr

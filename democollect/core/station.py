@@ -287,6 +287,9 @@ class StationCore:
             robot = RobotSample(arm.get_pose(), grip.get_gripper_width(), arm.get_joint_positions(),
                                 arm.get_joint_velocities(), self._sim_step())
             tap.tick(now, t_ns, robot, self._objects, self.transport.stats.counters())
+            detections = self.rig.detections() if self.rig.detections is not None else None
+            if detections:  # already made off the loop (a detector process or thread): only handed on
+                tap.detections(detections, t_ns)
 
     def _advance_serving_goals(self, dt: float) -> None:
         """Let robot time pass in physics-step slices, answering any goal that arrives between them.

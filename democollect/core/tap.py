@@ -63,6 +63,9 @@ class RecordingTap(Protocol):
     def tick(self, now: float, t_ns: int, robot: RobotSample, objects: list[ObjectState], link_counters: dict) -> None:
         """A control tick: the robot and the objects as sampled."""
 
+    def detections(self, detections: list, t_ns: int) -> None:
+        """Tag detections (vision.detections.ObjectDetection) the tracker folded in at this tick."""
+
     def link_event(self, event: str, peer: str | None, detail: str, t_ns: int) -> None:
         """The link changed (connected, lost, resumed, session_changed)."""
 

@@ -50,6 +50,7 @@ ROBOT_STATE = "/robot/state"
 HAND_COMMAND = "/hand/command"
 OBJECT_STATES = "/objects/state"
 OBJECT_LIFECYCLE = "/objects/lifecycle"
+OBJECT_DETECTIONS = "/objects/detections"
 SAFETY_DECISION = "/safety/decision"
 LINK_EVENT = "/link/event"
 LINK_STATS = "/link/stats"
@@ -66,6 +67,7 @@ TOPIC_SCHEMAS: dict[str, str] = {
     HAND_COMMAND: "democollect.HandCommand",
     OBJECT_STATES: "democollect.ObjectStates",
     OBJECT_LIFECYCLE: "democollect.ObjectLifecycle",
+    OBJECT_DETECTIONS: "democollect.ObjectDetections",
     SAFETY_DECISION: "democollect.SafetyDecision",
     LINK_EVENT: "democollect.LinkEvent",
     LINK_STATS: "democollect.LinkStats",

@@ -83,6 +83,10 @@ class McapTap:
             self._last_stats = now
             self.sink.log(ch.LINK_STATS, link_counters, t_ns)
 
+    def detections(self, detections: list, t_ns: int) -> None:
+        """/objects/detections."""
+        self.sink.log(ch.OBJECT_DETECTIONS, streams.object_detections(detections), t_ns)
+
     def link_event(self, event: str, peer: str | None, detail: str, t_ns: int) -> None:
         """/link/event."""
         self.sink.log(ch.LINK_EVENT, streams.link_event(event, peer, detail), t_ns)

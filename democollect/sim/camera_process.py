@@ -105,7 +105,8 @@ class SimCameraProcess:
         has no deadline, and every frame due should be rendered). `detect`: the child finds
         the AprilTags in its renders and returns object detections (`detections()`) instead
         of JPEG frames."""
-        self.specs: dict[str, CameraSpec] = {s.name: s for s in recipe.cameras}
+        # What a recording captures: its recorded cameras (a detector renders any it is asked for).
+        self.specs: dict[str, CameraSpec] = {s.name: s for s in recipe.cameras if s.record or detect}
         self._snapshot = snapshot
         self.lockstep = lockstep
         self.skipped = 0

@@ -9,9 +9,10 @@ arrived, so neither rendering nor detection runs in the loop. Targets are not ph
 
 from __future__ import annotations
 
-from democollect.recipes import Recipe, camera_kind
+from democollect.recipes import Recipe
 from democollect.sim.camera_process import SimCameraProcess, workcell_snapshot
 from democollect.vision.base import ObjectState
+from democollect.vision.tag_view import MIN_TAG_PX, detection_cameras
 from democollect.vision.tracker import TagTracker
 
 DETECT_HZ = 10.0  # snapshots offered per second of station time (fewer when the child is busy)
@@ -25,9 +26,10 @@ class SimVisionTracker:
         """`cell`: the live Workcell; `lockstep`: on a sim clock, wait for each detection
         instead of skipping (the clock has no deadline; without it detections would be
         sparse in sim time). `tracker_options` go to TagTracker."""
-        self.names = [c.name for c in recipe.cameras if camera_kind(c.kind).simulated]
+        self.names = [c.name for c in detection_cameras(recipe, simulated=True)]
         if not self.names:
-            raise ValueError(f"recipe {recipe.name!r} has no sim cameras: vision objects need one")
+            raise ValueError(f"recipe {recipe.name!r} has no sim camera that can read its tags "
+                             f"(each at least {MIN_TAG_PX:.0f} px wide at the objects' nominal poses)")
         self.period_s = 1.0 / rate_hz
         self._next_s: float | None = None
         self.process = SimCameraProcess(recipe, lambda: workcell_snapshot(cell), lockstep=lockstep, detect=True)

@@ -10,7 +10,11 @@ from democollect.recipes import CameraSpec
 
 
 def intrinsics(spec: CameraSpec) -> np.ndarray:
-    """3x3 K from width, height and vertical field of view (square pixels, centred)."""
+    """3x3 K: the spec's calibrated `camera_matrix` if it has one, else from width, height and vertical
+    field of view (square pixels, centred)."""
+    calibrated = getattr(spec, "camera_matrix", None)
+    if calibrated is not None:
+        return np.asarray(calibrated, dtype=float)
     fy = spec.height / (2.0 * np.tan(np.radians(spec.fov_deg) / 2.0))
     return np.array([[fy, 0.0, spec.width / 2.0], [0.0, fy, spec.height / 2.0], [0.0, 0.0, 1.0]])
 
