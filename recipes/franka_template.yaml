@@ -52,10 +52,21 @@ targets:
     pose: {position: [0.55, -0.15, 0.001]}
 success:
   - {type: near, object: block, target: target, tolerance: 0.04}
-# No cameras yet: RealSense and OpenCV cameras come with the vision issue. Until then a
-# camera kind other than `sim` fails to load (a camera must not silently go unrecorded),
-# and a `sim` camera renders the simulation only, so a hardware station cannot record it.
-cameras: []
+# A static RealSense looking at the table (pyrealsense2 needed; docs/vision.md): its frames
+# are recorded and, as it reads the objects' tags (>= 12 px wide at their poses), the tag
+# tracker runs on them (`--objects vision`, the default then). Place it with
+# `democollect calibrate` (position / look_at in the Franka base frame). A USB webcam:
+# `kind: opencv` with `device: 0` (and its calibrated `camera_matrix`, `dist_coeffs`).
+cameras:
+  - name: static
+    kind: realsense
+    serial_number: null       # the only RealSense plugged in; set it when there are several
+    width: 640
+    height: 480
+    fov_deg: 42               # the D435 colour stream's; detection uses the device's own intrinsics
+    fps: 30
+    position: [1.0, 0.0, 0.6]
+    look_at: [0.5, 0.0, 0.0]
 rates:
   headset_hz: 90
   control_hz: 60
