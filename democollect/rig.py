@@ -31,6 +31,7 @@ class Rig:
     close_hooks: list[Callable[[], None]] = field(default_factory=list)
     hand: Hand | None = None  # the recipe's `hand:` (finger bends go here), else the backend's own
     detections: Callable[[], list] | None = None  # tag detections folded in by the last tracker update (recorded)
+    objects_source: str = "truth"  # where the objects come from: "truth" (sim state; none on hardware) or "vision"
 
     def reset(self, seed: int) -> None:
         """Put the scene back for a new episode (sim: re-randomise; hardware: nothing)."""
@@ -81,6 +82,7 @@ def make_rig(recipe: Recipe, seed: int = 0, cameras: bool = True, lockstep_camer
         if hand is not None and hasattr(hand, "close"):
             hand.close()
         raise
+    rig.objects_source = objects
     if hand is not None:
         rig.hand = hand
         if hasattr(hand, "close"):

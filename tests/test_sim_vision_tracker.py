@@ -98,12 +98,13 @@ def test_vision_is_the_default_when_a_recipe_camera_can_read_the_tags():
     rig = make_rig(recipe, seed=1, objects="auto")
     try:
         assert isinstance(rig.tracker, SimVisionTracker) and rig.tracker.names == ["tags"]
+        assert rig.objects_source == "vision"
         assert list(rig.cameras.specs) == ["front"]  # `tags` (record: false) is not recorded
     finally:
         rig.close()
     rig = make_rig(recipe, seed=1, cameras=False, objects="truth")
     try:
-        assert isinstance(rig.tracker, SimObjectTracker) and rig.detections is None
+        assert isinstance(rig.tracker, SimObjectTracker) and rig.detections is None and rig.objects_source == "truth"
     finally:
         rig.close()
 

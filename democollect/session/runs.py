@@ -91,6 +91,7 @@ def _loop_figures(station: StationCore, headset_report: dict) -> dict:
         "goals_applied": stats.goals_applied,
         "updates_sent": stats.updates_sent,
         "wall_hits": stats.wall_hits,
+        "objects_source": station.rig.objects_source,  # truth or vision (what `--objects auto` chose)
         "link": station.transport.stats.to_dict(),
         "headset": headset_report,
     }
