@@ -157,3 +157,32 @@ def test_a_hardware_rig_over_a_realsense(six_axis, monkeypatch) -> None:
         assert frames and frames[0].camera == "tags" and frames[0].jpeg[:2] == b"\xff\xd8"
     finally:
         rig.close()
+
+
+def test_a_camera_that_stops_ends_its_thread_and_says_why(tag_video, tmp_path: Path) -> None:
+    """The end of a video (as an unplugged camera): counted, the thread ends, the rest goes on."""
+    from democollect.vision.hardware import HardwareVision
+
+    video, _ = tag_video
+    src, short = cv2.VideoCapture(str(video)), tmp_path / "short.avi"
+    out = cv2.VideoWriter(str(short), cv2.VideoWriter_fourcc(*"MJPG"), FPS, (640, 480))
+    for _ in range(5):
+        ok, bgr = src.read()
+        assert ok
+        out.write(bgr)
+    out.release()
+    src.release()
+    recipe = parse_recipe({**_hardware_recipe(short), "robot": _base()["robot"]})  # the specs only: no rig
+    spec = recipe.cameras[0]
+    vision = HardwareVision(recipe, record=[spec], detect=[spec])
+    try:
+        deadline = time.monotonic() + 10.0
+        while vision.stats["tags"].error is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        stats = vision.stats["tags"]
+        assert stats.frames == 5 and "no frame" in (stats.error or "")
+        found = vision.poll()
+        assert {d.key for d in found} == {"block_1", "block_2"} and stats.detections == len(found) == 10
+        assert vision.recent_detections == found and vision.poll() == []
+    finally:
+        vision.close()

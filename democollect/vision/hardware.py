@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from democollect.recipes import CameraSpec, OpenCVCameraSpec, RealSenseCameraSpec, Recipe
 from democollect.vision.base import CameraFrame
 from democollect.vision.camera_model import camera_pose, encode_jpeg, intrinsics
-from democollect.vision.cameras.base import Camera, CameraError, Mount
+from democollect.vision.cameras.base import Camera, CameraError, Frame, Mount
 from democollect.vision.cameras.opencv_camera import OpenCVCamera, OpenCVCameraConfig
 from democollect.vision.cameras.realsense_camera import RealSenseCamera, RealSenseCameraConfig
 from democollect.vision.detections import DetectionCounts, ObjectDetection, detect_objects
@@ -61,7 +61,7 @@ class HardwareVision:
         self._fps = {name: s.fps for name, s in wanted.items()}
         self._tags = tag_map(recipe)
         self._lock = threading.Lock()
-        self._requested: dict[str, int] = {}  # camera -> log time of the capture asked for
+        self._requested: set[str] = set()  # cameras the recording asked a frame of
         self._frames: list[CameraFrame] = []
         self._detections: list[ObjectDetection] = []
         self.recent_detections: list[ObjectDetection] = []  # those of the last poll (recorded)
@@ -96,32 +96,37 @@ class HardwareVision:
             except CameraError as err:
                 stats.error = str(err)
                 return
-            stats.frames += 1
-            # capture time on the log clock (time_ns), as the recording stamps everything
-            log_ns = time.time_ns() - (time.monotonic_ns() - frame.t_ns)
-            found = []
-            if detecting:
-                pose = frame.mount.pose
-                found = detect_objects(frame.image, cam.name, frame.t_ns / 1e9, frame.camera_matrix, pose,
-                                       self._tags, detector, frame.dist_coeffs, stats.counts)
-                stats.detections += len(found)
+            try:
+                self._handle(cam.name, frame, detecting, detector, stats)
+            except Exception as err:  # noqa: BLE001 - a bad frame must not die silently: say why it stopped
+                stats.error = f"{type(err).__name__}: {err}"
+                return
+
+    def _handle(self, name: str, frame: Frame, detecting: bool, detector: TagDetector, stats: CameraStats) -> None:
+        """Detect in one frame, and encode it when the recording asked for one."""
+        stats.frames += 1
+        log_ns = time.time_ns() - (time.monotonic_ns() - frame.t_ns)  # capture time on the recording's clock
+        found = []
+        if detecting:
+            found = detect_objects(frame.image, name, frame.t_ns / 1e9, frame.camera_matrix, frame.mount.pose,
+                                   self._tags, detector, frame.dist_coeffs, stats.counts)
+            stats.detections += len(found)
+        with self._lock:
+            self._detections.extend(found)
+            wanted = name in self._requested
+            self._requested.discard(name)
+        if wanted:
+            jpeg = encode_jpeg(frame.image)
+            stats.encoded += 1
             with self._lock:
-                self._detections.extend(found)
-                wanted = self._requested.pop(cam.name, None)
-            if wanted is not None:
-                jpeg = encode_jpeg(frame.image)
-                stats.encoded += 1
-                with self._lock:
-                    self._frames.append(CameraFrame(cam.name, log_ns, jpeg))
+                self._frames.append(CameraFrame(name, log_ns, jpeg))
 
     # --- CameraSource ---------------------------------------------------------------------
 
     def capture(self, t_ns: int, names: list[str]) -> bool:
-        """Ask for the next frame of each named camera (never blocks)."""
+        """Ask for the next frame of each named camera (never blocks); it carries its own capture time."""
         with self._lock:
-            for name in names:
-                if name in self.specs:
-                    self._requested.setdefault(name, t_ns)
+            self._requested.update(n for n in names if n in self.specs)
         return True
 
     def frames(self) -> list[CameraFrame]:
