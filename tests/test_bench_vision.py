@@ -20,9 +20,10 @@ def test_the_vision_camera_sees_every_block():
 
 
 def test_bench_latency_with_vision_objects():
-    # long enough for three detections of each even when the machine stalls (enter_after is 3); a
-    # stall near the end may let an object leave (unseen too long), so entering is what is checked
-    out = bench_latency(objects=3, rate_hz=90.0, duration_s=10.0, objects_source="vision")
+    # the bench first runs the station until the tag tracker has entered every block (it raises if
+    # the camera never shows them), then measures; a stall near the end may let an object leave
+    # (unseen too long), so entering is what is checked
+    out = bench_latency(objects=3, rate_hz=90.0, duration_s=5.0, objects_source="vision")
     assert out["objects_source"] == "vision"
     assert out["object_enters"] >= 3 and out["detections"] >= 9
     assert out["goals_applied"] == out["goals_received"] > 0

@@ -71,6 +71,18 @@ def test_leaves_after_time_unseen_and_must_enter_again():
     assert tr.counts.enters == 2
 
 
+def test_results_that_arrive_late_still_enter_and_stay():
+    # each detection arrives 2 s after its frame (a loaded machine): twice the leave time
+    tr = TagTracker(["a"], enter_after=3, leave_after_s=1.0)
+    for i in range(3):
+        out = feed(tr, [det("a", 0.1 * i, [0.5, 0, 0.02])], 2.0 + 0.1 * i)
+    assert list(out) == ["a"] and tr.counts.enters == 1
+    for now in (2.3, 2.9):  # nothing new yet: still within leave_after_s of what the cameras saw
+        assert "a" in feed(tr, [], now)
+    assert feed(tr, [], 3.3) == {}  # the cameras stopped: it leaves, lag included
+    assert tr.counts.leaves == 1
+
+
 def test_velocity_of_a_sliding_block():
     tr = TagTracker(["a"], enter_after=2, window_s=0.3)
     v = np.array([0.2, -0.1, 0.05])

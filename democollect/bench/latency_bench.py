@@ -80,6 +80,9 @@ def _pct_ms(values_ns, q: float) -> float | None:
 VISION_CAMERA_OFFSET = (0.25, 0.0, 0.4)
 
 
+VISION_WARMUP_TIMEOUT_S = 180.0
+
+
 def with_vision_camera(recipe: Recipe) -> Recipe:
     """The recipe with one static camera looking down at its blocks from the front, as its only camera."""
     centre = np.mean([o.pose.position for o in recipe.objects], axis=0)
@@ -153,6 +156,21 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
     return out
 
 
+def _wait_until_tracked(station: Any, objects: int, timeout_s: float = VISION_WARMUP_TIMEOUT_S) -> None:
+    """Run the station until the tag tracker has entered every block, before the measured run.
+
+    The figures are of the steady state: on a loaded machine the first detections can take
+    many seconds (each render and detection waits for a core), which is not the loop's latency.
+    """
+    counts = station.rig.tracker.tracker.counts
+    deadline = time.monotonic() + timeout_s
+    while counts.enters < objects:
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"the tag tracker entered {counts.enters} of {objects} blocks in {timeout_s:.0f} s: "
+                               "the vision camera sees too little (or the machine is far too loaded)")
+        station.step(time.monotonic() + 0.05)
+
+
 def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool, objects_source: str) -> dict[str, Any]:
     from democollect.session import open_station
 
@@ -167,6 +185,8 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
     ctx = mp.get_context("spawn")
     results = ctx.Queue()
     with opened as station:
+        if objects_source == "vision":
+            _wait_until_tracked(station, objects)
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))  # the headset's operator acts
         port = station.transport.address[1]
         proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)

@@ -118,6 +118,9 @@ class TagTracker:
         self.window_s = window_s
         self.extra = extra
         self.counts = TrackerCounts()
+        # Unseen time is counted up to what the cameras have looked at, not up to now: results
+        # that arrive late (a loaded machine, a slow detector) must not make objects leave.
+        self.lag_s = 0.0
         self.tracks: dict[str, Track] = {}
         self._pending: list[ObjectDetection] = []
 
@@ -137,6 +140,9 @@ class TagTracker:
         """Fold in the new detections, drop objects unseen too long, return those present."""
         new = sorted(self._take(), key=lambda d: d.t_s)
         self.counts.detections += len(new)
+        if new:  # how far behind the cameras' results arrive (render or capture, then detection)
+            self.lag_s = max(0.0, now_s - new[-1].t_s)
+        seen_until = now_s - self.lag_s  # the latest instant the cameras have looked at
         by_key: dict[str, list[ObjectDetection]] = {}
         for d in new:
             by_key.setdefault(d.key, []).append(d)
@@ -154,13 +160,13 @@ class TagTracker:
         states = []
         for key in list(self.tracks):
             track = self.tracks[key]
-            if now_s - track.last_seen_s > self.leave_after_s:
+            if seen_until - track.last_seen_s > self.leave_after_s:
                 if track.confirmed:
                     self.counts.leaves += 1
                 del self.tracks[key]
                 continue
             if track.confirmed:
-                states.append(self._state(track, now_s))
+                states.append(self._state(track, seen_until))
         if self.extra is not None:
             states.extend(self.extra())
         return states
@@ -191,9 +197,9 @@ class TagTracker:
         track.last_seen_s = t
         track.history.append((t, pose))
 
-    def _state(self, track: Track, now_s: float) -> ObjectState:
+    def _state(self, track: Track, seen_until_s: float) -> ObjectState:
         recent = [(t, p) for t, p in track.history if t >= track.last_seen_s - self.window_s]
-        if now_s - track.last_seen_s > self.window_s or len(recent) < 2:
+        if seen_until_s - track.last_seen_s > self.window_s or len(recent) < 2:
             # unseen for a while (occluded): hold the last pose, at rest
             return ObjectState(track.key, track.pose)
         return ObjectState(track.key, track.pose, *velocities(recent))
