@@ -193,7 +193,26 @@ def _station_options(f):
     f = _objects_option(f)
     f = click.option("--realtime", is_flag=True,
                      help="run the loop thread at real-time priority (SCHED_FIFO; needs root or CAP_SYS_NICE)")(f)
+    f = click.option("--insecure", is_flag=True,
+                     help="no pairing: any machine that reaches the port can drive the robot (closed networks "
+                          "only, docs/security.md)")(f)
     return _recipe_options(f)
+
+
+def _say_insecure(insecure: bool) -> None:
+    if insecure:
+        click.secho("WARNING: --insecure: pairing is off. Any machine that can send to this station's UDP port can "
+                    "drive the robot. Use it only on a closed network (docs/security.md).", fg="red", bold=True, err=True)
+
+
+def _show_pairing(pairing, address: tuple[str, int], host: str) -> list[str]:  # noqa: ANN001 - a link Pairing
+    """Print how to pair (code, QR code) on stderr; the lines for the status panel."""
+    from democollect.session.pairing_view import pairing_lines
+
+    lines = pairing_lines(pairing, host, address[1])
+    for line in lines:
+        click.echo(line, err=True)
+    return [lines[0]]
 
 
 def _listening(host: str) -> Callable[[tuple[str, int]], None]:
@@ -215,14 +234,16 @@ def _listening(host: str) -> Callable[[tuple[str, int]], None]:
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, duration, episodes,
+def teleop_cmd(recipe, insecure, realtime, objects, headset, protocol, operator, seed, port, host, duration, episodes,
                as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
+    _say_insecure(insecure)
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
-                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime)
+                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime,
+                        insecure=insecure, on_pairing=lambda p, a: _show_pairing(p, a, host))
     if as_json:
         _echo_json(result)
     else:
@@ -243,12 +264,13 @@ def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
               help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
 @click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, episodes, out_dir,
+def record_cmd(recipe, insecure, realtime, objects, headset, protocol, operator, seed, port, host, episodes, out_dir,
                time_limit, reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
 
+    _say_insecure(insecure)
     view = StatusView(enabled=not as_json, interactive=True)  # keys in every mode, the sim headset's too
     say = _listening(host)
     appender = None
@@ -270,6 +292,9 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
         where = ", ".join(f"{a}:{address[1]}" for a in listening_addresses(host)) or f"{host}:{address[1]}"
         view.listening([f"UDP {where}"])  # the panel's one place for the addresses
 
+    def on_pairing(pairing, address: tuple[str, int]) -> None:  # noqa: ANN001 - a link Pairing
+        view.listening(view.listening_lines + _show_pairing(pairing, address, host))
+
     def on_manager(manager) -> None:  # noqa: ANN001 - an EpisodeManager
         view.attach(manager)
         if appender is not None:
@@ -287,6 +312,7 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
                 host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit,
                 reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
                 on_listening=on_listening, protocol=protocol, objects=objects, live=live, realtime=realtime,
+                insecure=insecure, on_pairing=on_pairing,
             )
     finally:
         if live is not None:
@@ -341,16 +367,30 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until the station says done)")
 @click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
               help="openvr: speak the reference app's text protocol (no buttons: start and stop at the station)")
+@click.option("--pairing-code", envvar="DEMOCOLLECT_PAIRING_CODE", default=None,
+              help="the code the station shows at start (v1; or set DEMOCOLLECT_PAIRING_CODE)")
+@click.option("--insecure", is_flag=True, help="send without pairing (a station run with --insecure)")
 @click.option("--json", "as_json", is_flag=True)
-def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protocol, as_json) -> None:
+def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protocol, pairing_code, insecure,
+                as_json) -> None:
     """A simulated headset: a scripted operator talking to a station over UDP."""
+    from democollect.link.pairing import Pairing, PairingError
     from democollect.operators.sim_headset import SimulatedHeadset
 
     host, _, port = station_addr.rpartition(":")
     if not host or not port.isdigit():
         raise click.BadParameter("expected HOST:PORT", param_hint="--station")
+    pairing = None
+    if protocol == "v1" and not insecure:
+        if pairing_code is None:
+            raise click.UsageError("give the station's pairing code (--pairing-code, shown by the station at start), "
+                                   "or --insecure for a station run with --insecure")
+        try:
+            pairing = Pairing(pairing_code)
+        except PairingError as err:
+            raise click.BadParameter(str(err), param_hint="--pairing-code") from None
     headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed,
-                               protocol=protocol)
+                               protocol=protocol, pairing=pairing)
     report = headset.run(duration_s=duration)
     if as_json:
         _echo_json(report.to_dict())

@@ -33,7 +33,8 @@ class Driver:
     def __init__(self, station: StationCore, client: HeadsetEndpoint | None = None,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.station = station
-        self.client = client or HeadsetEndpoint(("127.0.0.1", station.transport.address[1]), host="127.0.0.1", port=0)
+        self.client = client or HeadsetEndpoint(("127.0.0.1", station.transport.address[1]), host="127.0.0.1", port=0,
+                                                pairing=getattr(station.transport, "pairing", None))
         self.clock = clock
         self.scene = HeadsetScene()
         self.last: StationUpdate | None = None

@@ -57,7 +57,14 @@ def test_a_headset_in_another_process_drives_the_station() -> None:
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
     try:
-        headset = _run("headset", "--station", f"127.0.0.1:{port}", "--task", "pick_place", "--duration", "4", "--json", timeout=60)
+        said = []
+        while not any(line.startswith("pairing code: ") for line in said):  # the station shows it at start
+            line = station.stderr.readline()
+            assert line, "".join(said)
+            said.append(line)
+        code = next(line for line in said if line.startswith("pairing code: ")).split()[2]
+        headset = _run("headset", "--station", f"127.0.0.1:{port}", "--task", "pick_place", "--duration", "4",
+                       "--pairing-code", code, "--json", timeout=60)
         out, err = station.communicate(timeout=60)
     finally:
         if station.poll() is None:

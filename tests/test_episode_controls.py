@@ -17,9 +17,9 @@ from democollect.session import open_station
 class ButtonHeadset(threading.Thread):
     """A headset that holds the goal at the hand and presses buttons on a timeline."""
 
-    def __init__(self, port: int, timeline: list[tuple[float, str]], duration_s: float) -> None:
+    def __init__(self, port: int, timeline: list[tuple[float, str]], duration_s: float, pairing=None) -> None:  # noqa: ANN001
         super().__init__(daemon=True)
-        self.client = HeadsetEndpoint(("127.0.0.1", port), host="127.0.0.1", port=0)
+        self.client = HeadsetEndpoint(("127.0.0.1", port), host="127.0.0.1", port=0, pairing=pairing)
         self.timeline = sorted(timeline)
         self.duration_s = duration_s
         self.states: list[EpisodeState] = []
@@ -52,7 +52,7 @@ def _session(tmp_path: Path, timeline, duration_s: float, terminal=(), episodes=
     with open_station(recipe, host="127.0.0.1", port=0) as station:
         end = time.monotonic() + duration_s + 0.5
         manager = EpisodeManager(station, config, should_stop=lambda: time.monotonic() > end)
-        headset = ButtonHeadset(station.transport.address[1], timeline, duration_s)
+        headset = ButtonHeadset(station.transport.address[1], timeline, duration_s, pairing=station.transport.pairing)
         headset.start()
         for at, command in terminal:
             threading.Timer(at, manager.submit, args=(command,)).start()

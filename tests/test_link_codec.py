@@ -185,7 +185,7 @@ def test_wire_carries_unity_frame() -> None:
 def test_fixed_sizes_match_the_spec() -> None:
     assert HEADER_SIZE == 28
     assert len(encode_headset_frame(HeadsetFrame())) == 91 + 2 + 2
-    assert len(encode_station_update(StationUpdate())) == 62 + 1 + 2 + 2 + 2
+    assert len(encode_station_update(StationUpdate())) == 62 + 1 + 2 + 2 + 2 + 16  # ... + deletes + drops
 
 
 # ---------------------------------------------------------------- malformed input

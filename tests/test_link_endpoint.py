@@ -277,8 +277,10 @@ def test_stats_forms() -> None:
     s.received += 1
     assert c.received == 3 and c.to_dict()["peer"] == "10.0.0.2:8000"
     schema = ROOT / "schemas" / "mcap" / "democollect.LinkStats.json"
-    if schema.exists():  # the recording schema of /link/stats takes exactly these counters
-        assert set(json.loads(schema.read_text())["required"]) == set(RECORDED_COUNTERS)
+    if schema.exists():  # the recording schema of /link/stats takes exactly these counters (the pairing ones optional)
+        loaded = json.loads(schema.read_text())
+        assert set(loaded["properties"]) == set(RECORDED_COUNTERS)
+        assert set(RECORDED_COUNTERS) - set(loaded["required"]) == {"foreign", "unauthenticated", "bad_tag", "replayed"}
     assert set(c.counters()) == set(RECORDED_COUNTERS)
 
 

@@ -25,9 +25,9 @@ from tests.pty_session import PtySession
 class Headset(threading.Thread):
     """A headset on UDP loopback: holds the goal at the hand, or (`goals=False`) only says hello."""
 
-    def __init__(self, port: int, duration_s: float, goals: bool = True) -> None:
+    def __init__(self, port: int, duration_s: float, goals: bool = True, pairing=None) -> None:  # noqa: ANN001
         super().__init__(daemon=True)
-        self.client = HeadsetEndpoint(("127.0.0.1", port), host="127.0.0.1", port=0)
+        self.client = HeadsetEndpoint(("127.0.0.1", port), host="127.0.0.1", port=0, pairing=pairing)
         self.duration_s, self.goals = duration_s, goals
 
     def run(self) -> None:
@@ -54,7 +54,7 @@ def _session(out: Path, duration_s: float, terminal=(), headset: bool | None = T
                                  on_status=None if statuses is None else statuses.append)
         client = None
         if headset is not None:
-            client = Headset(station.transport.address[1], duration_s, goals=headset)
+            client = Headset(station.transport.address[1], duration_s, goals=headset, pairing=station.transport.pairing)
             client.start()
         for at, command in terminal:
             threading.Timer(at, manager.submit, args=(command,)).start()

@@ -46,13 +46,21 @@ def recipe_with_objects(n: int, base: str = "pick_place") -> Recipe:
     return parse_recipe(data, source=f"<{n} objects>")
 
 
-def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any) -> None:
-    """Child process body: a wandering simulated headset; puts its report on `out`."""
+def pairing_code(station: Any) -> str | None:
+    """The code a headset process pairs with (None: the station's link is insecure)."""
+    pairing = getattr(station.transport, "pairing", None)
+    return None if pairing is None else pairing.code
+
+
+def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any,
+                    code: str | None = None) -> None:
+    """Child process body: a wandering simulated headset, paired by `code`; puts its report on `out`."""
     from democollect.operators.sim_headset import SimulatedHeadset
     from democollect.recipes import recipe_from_yaml
 
     recipe = recipe_from_yaml(recipe_yaml, "<bench>")
-    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood)
+    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood,
+                               pairing=code)
     report = headset.run(duration_s=duration_s)
     out.put({
         "goals_sent": report.goals_sent,
@@ -99,9 +107,10 @@ def _vision_station(recipe: Recipe, port: int) -> Iterator[Any]:
     from democollect.core.station import StationCore
     from democollect.link.endpoint import StationEndpoint
     from democollect.rig import make_rig
+    from democollect.session.stations import station_pairing
 
     with ExitStack() as stack:
-        endpoint = StationEndpoint(host="127.0.0.1", port=port)
+        endpoint = StationEndpoint(host="127.0.0.1", port=port, pairing=station_pairing(insecure=False))
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=0, cameras=False, objects="vision")
         stack.callback(rig.close)
@@ -169,7 +178,8 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
     with opened as station:
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))  # the headset's operator acts
         port = station.transport.address[1]
-        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
+        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results,
+                                                         pairing_code(station)), daemon=True)
         proc.start()
         report = None
         deadline = time.monotonic() + duration_s + 60.0

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from democollect.bench.latency_bench import headset_process, rate_figures
+from democollect.bench.latency_bench import headset_process, pairing_code, rate_figures
 from democollect.bench.record_bench import bench_recorder
 from democollect.episodes.mcap_tap import McapTap
 from democollect.episodes.recorder import Recorder
@@ -43,7 +43,8 @@ def bench_record(seconds: float = 5.0, segments: int = 6, task: str = "stack_blo
         total = seconds * segments + 3.0
         proc = ctx.Process(
             target=headset_process,
-            args=(recipe.to_yaml(), station.transport.address[1], recipe.rates.headset_hz, total, False, results),
+            args=(recipe.to_yaml(), station.transport.address[1], recipe.rates.headset_hz, total, False, results,
+                  pairing_code(station)),
             daemon=True,
         )
         proc.start()

@@ -34,6 +34,7 @@ from democollect.link.messages import (
     GoalFeedback,
     GoalStatus,
     HeadsetFrame,
+    LinkDrops,
     LinkState,
     Message,
     ObjectCreate,
@@ -62,10 +63,12 @@ _HF_FIXED = struct.Struct("<15fB5BBI5f")
 _SU_FIXED = struct.Struct("<8fBBIqBBBBIIf")
 _U16 = struct.Struct("<H")
 _CREATE_FIXED = struct.Struct("<7f")  # size xyz, colour RGBA
+_DROPS = struct.Struct("<4I")  # StationUpdate's last field: malformed, stale, unauthenticated, refused
 _UPDATE_FLOATS = 13  # position 3, orientation 4, velocity 3, angular velocity 3
 
 _FLAG_FINGERS = 0x01
 _FLAG_NO_GOAL = 0x02  # the frame carries no goal (hello before the hand is known, tracking lost)
+_FLAG_RELEASE = 0x04  # the headset gives up control (its last frame)
 _FLAG_PAUSED = 0x01
 _NO_BENDS = (0.0,) * 5
 _ZEROS6 = np.zeros(6)
@@ -270,6 +273,8 @@ def encode_headset_frame(m: HeadsetFrame) -> bytes:
         flags = _FLAG_FINGERS
     if not m.goal_valid:
         flags |= _FLAG_NO_GOAL
+    if m.release:
+        flags |= _FLAG_RELEASE
     try:
         out = bytearray(
             _HF_FIXED.pack(*w[0], m.gripper_width, *w[1], b.levels, *b.presses, flags, m.station_seq_ack, *bends)
@@ -309,6 +314,7 @@ def decode_headset_frame(payload: bytes) -> HeadsetFrame:
         unknown_keys=r.keys(),
         station_seq_ack=v[22],
         goal_valid=not flags & _FLAG_NO_GOAL,
+        release=bool(flags & _FLAG_RELEASE),
     )
     r.done()
     return frame
@@ -353,6 +359,8 @@ def encode_station_update(m: StationUpdate) -> bytes:
         _put_str(out, d.name, "object name")
         out += _CREATE_FIXED.pack(*d.size, *d.color)
     _put_keys(out, m.deletes, "deletes")
+    d = m.drops
+    out += _DROPS.pack(d.malformed & 0xFFFFFFFF, d.stale & 0xFFFFFFFF, d.unauthenticated & 0xFFFFFFFF, d.refused & 0xFFFFFFFF)
     return bytes(out)
 
 
@@ -382,6 +390,7 @@ def decode_station_update(payload: bytes) -> StationUpdate:
             raise CodecError(f"create {key!r}: non-finite size or colour")
         creates.append(ObjectCreate(key, ObjectDescriptor(typ, f[0:3], f[3:7], name)))
     deletes = r.keys()
+    drops = LinkDrops(*r.unpack(_DROPS))
     r.done()
     rows = np.concatenate((v[0:7], _ZEROS6, a.ravel())).reshape(n + 1, _UPDATE_FLOATS)
     if not math.isfinite(rows.sum()):  # one reduction catches any NaN or infinity
@@ -390,7 +399,8 @@ def decode_station_update(payload: bytes) -> StationUpdate:
     hand, *poses = _rows_to_poses(w)
     objects = [ObjectUpdate(k, p, w[i, 7:10], w[i, 10:13]) for i, (k, p) in enumerate(zip(keys, poses), 1)]
     return StationUpdate(
-        hand_pose=hand, gripper_width=v[7], goal=goal, objects=objects, creates=creates, deletes=deletes, episode=episode
+        hand_pose=hand, gripper_width=v[7], goal=goal, objects=objects, creates=creates, deletes=deletes, episode=episode,
+        drops=drops,
     )
 
 

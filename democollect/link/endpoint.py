@@ -26,12 +26,14 @@ from democollect.errors import DemocollectError
 from democollect.link.codec import TYPE_HEADSET_FRAME, TYPE_STATION_UPDATE, encode_datagrams
 from democollect.link.datagrams import BROADCAST, Address, DatagramWire, OnWire, UdpWire, memory_pipe
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
-from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.messages import BlockReason, GoalFeedback, GoalStatus, HeadsetFrame, LinkDrops, StationUpdate
+from democollect.link.pairing import Pairing
 from democollect.link.receiver import Receiver
 from democollect.link.stats import LinkStats
 
 STATION_PORT = 8001
 HEADSET_PORT = 8000
+REFUSAL_INTERVAL_S = 0.25  # a refused headset hears why at most this often
 
 In = TypeVar("In", HeadsetFrame, StationUpdate)
 Out = TypeVar("Out", HeadsetFrame, StationUpdate)
@@ -71,7 +73,9 @@ class LinkEndpoint(OnWire, Generic[In, Out]):
     (time.time_ns); `session_takeover_s`, `reassembly_timeout_s`, `max_partial_messages`,
     `max_fragments` - see `Receiver`; `rcvbuf` - socket receive buffer to ask for;
     `wire` - carry datagrams on this wire instead of binding a UDP socket; `stats` - count
-    in these LinkStats (shared with another endpoint on the same port).
+    in these LinkStats (shared with another endpoint on the same port); `pairing` - tag
+    every datagram sent and accept only datagrams whose tag verifies (pairing.py; None:
+    no authentication, as with `--insecure`).
     """
 
     protocol = "v1"
@@ -97,6 +101,7 @@ class LinkEndpoint(OnWire, Generic[In, Out]):
         rcvbuf: int = 1 << 20,
         wire: DatagramWire | None = None,
         stats: LinkStats | None = None,
+        pairing: Pairing | None = None,
     ) -> None:
         if not 0 < max_payload <= MAX_FRAGMENT_PAYLOAD:
             raise ValueError(f"max_payload must be within 1..{MAX_FRAGMENT_PAYLOAD}")
@@ -109,6 +114,7 @@ class LinkEndpoint(OnWire, Generic[In, Out]):
         self._clock = clock
         self._time_ns = time_ns
         self._seq = 0
+        self.pairing = pairing
         self._receiver = Receiver(
             self._receive_type,
             self.stats,
@@ -116,6 +122,7 @@ class LinkEndpoint(OnWire, Generic[In, Out]):
             reassembly_timeout_s=reassembly_timeout_s,
             max_partial_messages=max_partial_messages,
             max_fragments=max_fragments,
+            pairing=pairing,
         )
         if wire is None:
             try:
@@ -152,8 +159,13 @@ class LinkEndpoint(OnWire, Generic[In, Out]):
                 if self.learn_peer:
                     self.stats.peer = (addr[0], addr[1])
                 out.append(msg)  # type: ignore[arg-type]
+            elif self._receiver.refused:
+                self._refused(addr, now)
         self._receiver.expire(now)
         return out
+
+    def _refused(self, addr: Address, now: float) -> None:
+        """A datagram of another session was refused while the current one is live (the station answers)."""
 
     # ------------------------------------------------------------ send
 
@@ -168,9 +180,14 @@ class LinkEndpoint(OnWire, Generic[In, Out]):
         peer = self.stats.peer
         if peer is None:
             return 0
+        return self._send_to(msg, peer)
+
+    def _send_to(self, msg: Out, peer: Address) -> int:
         self._seq += 1
         msg.session_id, msg.seq, msg.sent_ns = self.session_id, self._seq, self._time_ns()
         datagrams = encode_datagrams(msg, self.max_payload)
+        if self.pairing is not None:
+            datagrams = [self.pairing.seal(d) for d in datagrams]
         total = 0
         st = self.stats
         for d in datagrams:
@@ -196,11 +213,44 @@ class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
     def __init__(self, host: str = "0.0.0.0", port: int = STATION_PORT, **options) -> None:  # type: ignore[no-untyped-def]
         options.setdefault("peer", None)
         super().__init__(host, port, **options)
+        self._last_sent: StationUpdate | None = None
+        self._refusal_times: dict[Address, float] = {}
 
     @property
     def last_goal_time(self) -> float | None:
         """`clock()` time the latest valid HeadsetFrame arrived (what the deadman watches)."""
         return self.stats.last_receive_time
+
+    def send(self, msg: StationUpdate) -> int:
+        """As `LinkEndpoint.send`, with the drop counters (`msg.drops`) filled in from this endpoint's stats."""
+        if isinstance(msg, StationUpdate):
+            msg.drops = self.drops()
+            self._last_sent = msg
+        return super().send(msg)
+
+    def drops(self) -> LinkDrops:
+        """What this endpoint dropped so far, as a headset is told (StationUpdate.drops)."""
+        st = self.stats
+        return LinkDrops(malformed=st.malformed, stale=st.stale + st.duplicate + st.replayed,
+                         unauthenticated=st.unauthenticated + st.bad_tag, refused=st.foreign)
+
+    def _refused(self, addr: Address, now: float) -> None:
+        """Tell a second headset that another one drives: a StationUpdate with goal status
+        blocked / other_driver, at most 4 a second to one address (no scene: it does not drive)."""
+        addr = (addr[0], addr[1])
+        last = self._refusal_times.get(addr)
+        if last is not None and now - last < REFUSAL_INTERVAL_S:
+            return
+        if len(self._refusal_times) >= 64:
+            self._refusal_times.clear()
+        self._refusal_times[addr] = now
+        base = self._last_sent or StationUpdate()
+        text = "another headset is driving: wait until it releases control or goes quiet"
+        refusal = StationUpdate(hand_pose=base.hand_pose, gripper_width=base.gripper_width,
+                                goal=GoalFeedback(GoalStatus.BLOCKED, BlockReason.OTHER_DRIVER, text),
+                                episode=base.episode, drops=self.drops())
+        if self._send_to(refusal, addr):
+            self.stats.refusals_sent += 1
 
 
 class HeadsetEndpoint(LinkEndpoint[StationUpdate, HeadsetFrame]):
@@ -219,17 +269,22 @@ class HeadsetEndpoint(LinkEndpoint[StationUpdate, HeadsetFrame]):
     ) -> None:
         super().__init__(host, port, peer=station if station is not None else (BROADCAST, STATION_PORT), **options)
 
+    def release(self) -> int:
+        """Give up control: a last frame with the release flag, so another headset may drive at once."""
+        return self.send(HeadsetFrame(goal_valid=False, release=True))
+
 
 def in_process_link(
-    clock: Callable[[], float] = time.monotonic, time_ns: Callable[[], int] = time.time_ns
+    clock: Callable[[], float] = time.monotonic, time_ns: Callable[[], int] = time.time_ns,
+    pairing: Pairing | None = None,
 ) -> tuple[StationEndpoint, HeadsetEndpoint]:
     """A station and a headset endpoint joined by an in-memory pipe: the whole link, no socket.
 
     Both sides read `clock` for liveness and stamp messages with `time_ns`, so a sim clock
-    makes the link run in sim time.
+    makes the link run in sim time. With `pairing` both sides tag and verify (as over UDP).
     """
     station_wire, headset_wire = memory_pipe()
-    station = StationEndpoint(wire=station_wire, clock=clock, time_ns=time_ns)
-    headset = HeadsetEndpoint(station_wire.address, wire=headset_wire, clock=clock, time_ns=time_ns)
+    station = StationEndpoint(wire=station_wire, clock=clock, time_ns=time_ns, pairing=pairing)
+    headset = HeadsetEndpoint(station_wire.address, wire=headset_wire, clock=clock, time_ns=time_ns, pairing=pairing)
     return station, headset
 

@@ -43,6 +43,7 @@ class BlockReason(IntEnum):
     LINK = 5  # goals arrived too late (liveness hold / deadman)
     NOT_READY = 6  # station not accepting goals (resetting, saving ...)
     INVALID = 7  # goal not finite, or gripper width outside 0..max: rejected, never reinterpreted
+    OTHER_DRIVER = 8  # another headset drives: this one is refused until it releases control or goes quiet
     OTHER = 255
 
 
@@ -179,6 +180,7 @@ class HeadsetFrame:
     unknown_keys: list[str] = field(default_factory=list)
     station_seq_ack: int = 0  # seq of the latest StationUpdate the headset applied (0: none yet)
     goal_valid: bool = True  # False: no goal in this frame (hello before the hand is known, tracking lost)
+    release: bool = False  # the headset gives up control (its last frame): another headset may drive at once
     session_id: int = 0
     seq: int = 0
     sent_ns: int = 0
@@ -191,6 +193,7 @@ class HeadsetFrame:
             "sent_ns": self.sent_ns,
             "station_seq_ack": self.station_seq_ack,
             "goal_valid": bool(self.goal_valid),
+            "release": bool(self.release),
             "goal_pose": pose_to_dict(self.goal_pose),
             "gripper_width": float(self.gripper_width),
             "controller_pose": pose_to_dict(self.controller_pose),
@@ -214,6 +217,7 @@ class HeadsetFrame:
             unknown_keys=list(d.get("unknown_keys", [])),
             station_seq_ack=int(d.get("station_seq_ack", 0)),
             goal_valid=bool(d.get("goal_valid", True)),
+            release=bool(d.get("release", False)),
             session_id=int(d.get("session_id", 0)),
             seq=int(d.get("seq", 0)),
             sent_ns=int(d.get("sent_ns", 0)),
@@ -340,6 +344,31 @@ class ObjectUpdate:
         return cls(d["key"], pose_from_dict(d["pose"]), vel, avel)
 
 
+@dataclass(frozen=True, slots=True)
+class LinkDrops:
+    """Datagrams the station dropped since it started, by reason (cumulative, each mod 2**32).
+
+    Sent in every StationUpdate so a headset can tell its frames are being dropped: counts
+    that rise while it sends mean its frames (or someone else's) do not get through.
+    """
+
+    malformed: int = 0  # did not decode
+    stale: int = 0  # older than (or a copy of) a frame already delivered, or of a session replaced
+    unauthenticated: int = 0  # no tag, or a tag that does not verify (unpaired or wrong code)
+    refused: int = 0  # from another paired headset while one drives
+
+    def to_dict(self) -> dict[str, int]:
+        """JSON form."""
+        return {"malformed": self.malformed, "stale": self.stale, "unauthenticated": self.unauthenticated,
+                "refused": self.refused}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "LinkDrops":
+        """Inverse of `to_dict`."""
+        return cls(int(d.get("malformed", 0)), int(d.get("stale", 0)), int(d.get("unauthenticated", 0)),
+                   int(d.get("refused", 0)))
+
+
 @dataclass(slots=True)
 class StationUpdate:
     """Station -> headset, every station update (world frame).
@@ -354,6 +383,7 @@ class StationUpdate:
     creates: list[ObjectCreate] = field(default_factory=list)
     deletes: list[str] = field(default_factory=list)
     episode: EpisodeStatus = field(default_factory=EpisodeStatus)
+    drops: LinkDrops = field(default_factory=LinkDrops)  # filled in by the station's endpoint when it sends
     session_id: int = 0
     seq: int = 0
     sent_ns: int = 0
@@ -371,6 +401,7 @@ class StationUpdate:
             "creates": [c.to_dict() for c in self.creates],
             "deletes": list(self.deletes),
             "episode": self.episode.to_dict(),
+            "drops": self.drops.to_dict(),
         }
 
     @classmethod
@@ -384,6 +415,7 @@ class StationUpdate:
             creates=[ObjectCreate.from_dict(c) for c in d.get("creates", [])],
             deletes=list(d.get("deletes", [])),
             episode=EpisodeStatus.from_dict(d["episode"]),
+            drops=LinkDrops.from_dict(d.get("drops", {})),
             session_id=int(d.get("session_id", 0)),
             seq=int(d.get("seq", 0)),
             sent_ns=int(d.get("sent_ns", 0)),

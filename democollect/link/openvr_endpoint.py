@@ -105,7 +105,14 @@ class _TextEndpoint(OnWire):
 
 
 class OpenVRStationEndpoint(_TextEndpoint):
-    """The station's side of the text protocol (a core.transport.Transport)."""
+    """The station's side of the text protocol (a core.transport.Transport).
+
+    The text carries no key, so anyone could send it: with `lock_first` the endpoint takes
+    frames only from the first address it hears (or `bound`, one heard before), for its
+    whole life, and `on_bound` hears that address once. A restarted app sends from the same
+    address and port (8000) and is heard again; every other address is counted foreign.
+    Without it, another address takes over after `session_takeover_s` of silence.
+    """
 
     def __init__(
         self,
@@ -122,10 +129,16 @@ class OpenVRStationEndpoint(_TextEndpoint):
         on_notice: Callable[[str], None] | None = None,
         stats: LinkStats | None = None,
         rcvbuf: int = 1 << 20,
+        lock_first: bool = False,
+        bound: Address | None = None,
+        on_bound: Callable[[Address], None] | None = None,
     ) -> None:
         if wire is None:
             wire = UdpWire(host, port, rcvbuf=rcvbuf)
         super().__init__(wire, stats, clock)
+        self.lock_first = lock_first
+        self.bound = None if bound is None else (bound[0], bound[1])
+        self.on_bound = on_bound
         self.origin = tuple(float(v) for v in origin)
         self.fingers = fingers
         self.width_from_bends = width_from_bends
@@ -165,6 +178,13 @@ class OpenVRStationEndpoint(_TextEndpoint):
         """Whether a datagram from `addr` belongs to the current headset (a new one takes over after silence)."""
         st = self.stats
         addr = (addr[0], addr[1])
+        if self.lock_first:
+            if self.bound is None:
+                self.bound = addr
+                if self.on_bound is not None:
+                    self.on_bound(addr)
+            elif addr != self.bound:
+                return False
         if st.peer == addr and self._session:
             return True
         last = st.last_receive_time

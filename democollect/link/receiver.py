@@ -9,7 +9,16 @@ message adopts its session. A datagram from a different session is `foreign` whi
 current session is live (a message within `session_takeover_s`); after that, the first
 complete message of the new session replaces the old one - a fresh sequence window, so a
 restarted headset numbering from 1 again is heard. Retired sessions are never readopted
-(their late datagrams count as stale).
+(their late datagrams count as stale). A session that sends a frame with the release flag
+retires at once, so another headset may drive without waiting.
+
+With a `Pairing` (pairing.py) the receiver is strict: a datagram must carry a tag that
+verifies before anything else looks at it (no tag: `unauthenticated`, a wrong one:
+`bad_tag`), so only a paired headset can open a session. Then every authentic datagram
+ever delivered or refused stays unreplayable for the station's run: the current session's
+window, the windows of refused sessions (a refused datagram's number is marked seen), and
+the retired sessions (their datagrams count as `replayed`). Without a pairing, a tag a
+sender adds is stripped unverified.
 """
 
 from __future__ import annotations
@@ -20,6 +29,7 @@ from typing import Any
 from democollect.link.codec import CodecError, decode_header, decode_payload, stamp
 from democollect.link.fragments import DuplicateFragment, FragmentError, Reassembler
 from democollect.link.messages import Message
+from democollect.link.pairing import Pairing, is_tagged, strip_tag
 from democollect.link.stats import LinkStats
 
 WINDOW_BITS = 64
@@ -80,9 +90,12 @@ class Receiver:
         max_partial_messages: int = 8,
         max_fragments: int = 1024,
         max_candidates: int = 4,
-        retired_sessions: int = 16,
+        retired_sessions: int = 4096,
+        pairing: Pairing | None = None,
     ) -> None:
         self.expect_type = expect_type
+        self.pairing = pairing
+        self.refused = False  # the latest feed() refused a datagram of another live-blocked session
         self.stats = stats
         self.session_takeover_s = session_takeover_s
         self._reassembly = dict(max_messages=max_partial_messages, max_fragments=max_fragments, timeout_s=reassembly_timeout_s)
@@ -90,7 +103,9 @@ class Receiver:
         self._last_accept: float | None = None
         self._candidates: OrderedDict[int, _Session] = OrderedDict()
         self._max_candidates = max_candidates
-        self._retired: deque[int] = deque(maxlen=retired_sessions)
+        self._retired: deque[int] = deque()
+        self._retired_set: set[int] = set()
+        self._max_retired = retired_sessions
 
     @property
     def session_id(self) -> int | None:
@@ -102,6 +117,15 @@ class Receiver:
         st = self.stats
         st.received += 1
         st.bytes_in += len(datagram)
+        self.refused = False
+        if self.pairing is not None:
+            body, why = self.pairing.open(datagram)
+            if body is None:
+                setattr(st, why, getattr(st, why) + 1)  # malformed, unauthenticated or bad_tag
+                return None
+            datagram = body
+        elif is_tagged(datagram):
+            datagram = strip_tag(datagram)
         try:
             h, chunk = decode_header(datagram)
         except CodecError:
@@ -110,7 +134,7 @@ class Receiver:
         if h.msg_type != self.expect_type:
             st.malformed += 1
             return None
-        sess = self._session_for(h.session_id, now)
+        sess = self._session_for(h.session_id, h.seq, now)
         if sess is None:
             return None
         verdict = sess.window.classify(h.seq)
@@ -144,6 +168,9 @@ class Receiver:
         if sess.reassembler.pending:
             sess.reassembler.discard_older(h.seq)
             self._count_drops(sess)
+        if getattr(msg, "release", False):
+            self._release(sess)
+            return None
         if sess is not self._current:
             self._adopt(sess)
         self._last_accept = now
@@ -161,31 +188,64 @@ class Receiver:
     def _sessions(self) -> list[_Session]:
         return ([self._current] if self._current is not None else []) + list(self._candidates.values())
 
-    def _session_for(self, sid: int, now: float) -> _Session | None:
+    def _session_for(self, sid: int, seq: int, now: float) -> _Session | None:
         cur = self._current
         if cur is not None and cur.id == sid:
             return cur
-        if sid in self._retired:
-            self.stats.stale += 1
+        if sid in self._retired_set:
+            if self.pairing is not None:
+                self.stats.replayed += 1
+            else:
+                self.stats.stale += 1
             return None
         if cur is not None and self._last_accept is not None and now - self._last_accept < self.session_takeover_s:
             self.stats.foreign += 1
+            self.refused = True
+            if self.pairing is not None:  # an authentic refused datagram: never deliverable later
+                cand = self._candidate(sid)
+                if cand.window.classify(seq) == NEW:
+                    cand.window.accept(seq)
             return None
+        return self._candidate(sid)
+
+    def _candidate(self, sid: int) -> _Session:
         cand = self._candidates.get(sid)
         if cand is None:
             if len(self._candidates) >= self._max_candidates:
                 _, old = self._candidates.popitem(last=False)
                 old.reassembler.clear()
                 self._count_drops(old)
+                if self.pairing is not None:
+                    self._retire(old.id)  # its seen numbers go with it: its datagrams now count as replayed
             cand = self._candidates[sid] = _Session(sid, Reassembler(**self._reassembly))  # type: ignore[arg-type]
         return cand
+
+    def _retire(self, sid: int) -> None:
+        if sid in self._retired_set:
+            return
+        self._retired.append(sid)
+        self._retired_set.add(sid)
+        if len(self._retired) > self._max_retired:
+            self._retired_set.discard(self._retired.popleft())
+
+    def _release(self, sess: _Session) -> None:
+        """`sess` gave up control: retire it now, so the next session is adopted without waiting."""
+        sess.reassembler.clear()
+        self._count_drops(sess)
+        if sess is self._current:
+            self._current = None
+            self._last_accept = None
+        else:
+            self._candidates.pop(sess.id, None)
+        self._retire(sess.id)
+        self.stats.released += 1
 
     def _adopt(self, sess: _Session) -> None:
         old = self._current
         if old is not None:
             old.reassembler.clear()
             self._count_drops(old)
-            self._retired.append(old.id)
+            self._retire(old.id)
         self._candidates.pop(sess.id, None)
         self._current = sess
         self.stats.sessions += 1

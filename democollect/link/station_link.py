@@ -13,6 +13,12 @@ and said once).
 `on_notice` hears, once each: which protocol a headset speaks when it is first heard (or
 takes over), a headset speaking a protocol the station was told not to, and the
 openvr endpoint's warning when a scene outgrows the app's datagram.
+
+Security (docs/security.md): with a `pairing`, v1 datagrams must carry a valid tag
+(receiver.py), and a v1 headset takes the port over from an openvr one only with a
+datagram that verifies. The text protocol cannot authenticate: with `lock_openvr` (on by
+default when paired) the first openvr address heard is the only one ever heard in that
+protocol, for the life of the link; every other address is ignored (counted foreign).
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
 from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.openvr_endpoint import OpenVRStationEndpoint
+from democollect.link.pairing import Pairing
 from democollect.link.stats import LinkStats
 
 PROTOCOLS = ("auto", "v1", "openvr")
@@ -61,12 +68,19 @@ class _SniffingWire:
     def recv(self) -> tuple[bytes, Address] | None:
         if self.pending:
             return self.pending.popleft()
-        got = self._wire.recv()
-        if got is not None:
+        while True:
+            got = self._wire.recv()
+            if got is None:
+                return None
             kind = sniff(got[0])
-            if kind is not None and kind != self.protocol and self._link._switch_to(kind, got):
+            if kind is None or kind == self.protocol:
+                return got
+            verdict = self._link._switch_to(kind, got)
+            if verdict == "switch":
                 return None  # the rest goes to the other protocol's endpoint
-        return got
+            if verdict == "pass":
+                return got  # the endpoint in use drops it (counted malformed)
+            # "dropped": counted by the link already; read on
 
     def send(self, data: bytes, peer: Address) -> None:
         self._wire.send(data, peer)
@@ -99,6 +113,8 @@ class StationLink(OnWire):
         time_ns: Callable[[], int] = time.time_ns,
         session_takeover_s: float = 0.5,
         rcvbuf: int = 1 << 20,
+        pairing: Pairing | None = None,
+        lock_openvr: bool | None = None,
     ) -> None:
         if protocol not in PROTOCOLS:
             raise ValueError(f"protocol must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
@@ -118,6 +134,9 @@ class StationLink(OnWire):
         self._switch: tuple[str, tuple[bytes, Address]] | None = None
         self._said: set[str] = set()
         self._heard: str | None = None  # the protocol last announced as heard
+        self.pairing = pairing
+        self.lock_openvr = pairing is not None if lock_openvr is None else lock_openvr
+        self.openvr_bound: Address | None = None  # the one openvr headset address heard (lock_openvr)
         if protocol != "auto":
             self._start(protocol, None)
 
@@ -127,6 +146,36 @@ class StationLink(OnWire):
     def protocol(self) -> str | None:
         """The protocol of the current headset ("v1", "openvr"), None before one is heard (auto)."""
         return self._heard if self._heard is not None else (None if self.requested == "auto" else self.requested)
+
+    @property
+    def secure(self) -> bool:
+        """Whether v1 headsets must pair (a tag on every datagram)."""
+        return self.pairing is not None
+
+    def security_lines(self) -> list[str]:
+        """What the station says at start about who may drive (the code itself is shown apart)."""
+        lines = []
+        if self.requested != "openvr":
+            lines.append("v1 headsets must pair with the code shown: datagrams without a valid tag are dropped"
+                         if self.secure else
+                         "INSECURE (--insecure): pairing is off; any machine that reaches this port can drive the robot")
+        if self.requested != "v1":
+            lines.append("the reference app's text protocol (openvr) cannot authenticate: " + (
+                "the station takes goals only from the first openvr headset address it hears and ignores all others"
+                if self.lock_openvr else "any address takes over after the current headset goes quiet"))
+        return lines
+
+    def security_status(self) -> str:
+        """One line for the status view: paired, bound to an openvr address, or insecure."""
+        if self._heard == "openvr" or self.requested == "openvr":
+            if self.lock_openvr:
+                bound = self.openvr_bound
+                return ("openvr: bound to {}:{}, other addresses ignored".format(*bound) if bound
+                        else "openvr: binds to the first headset address heard")
+            return "openvr: unauthenticated, takeover after silence"
+        if not self.secure:
+            return "INSECURE: pairing off"
+        return f"paired (code {self.pairing.code})"  # type: ignore[union-attr]
 
     @property
     def endpoint(self) -> StationEndpoint | OpenVRStationEndpoint | None:
@@ -189,24 +238,46 @@ class StationLink(OnWire):
         options = dict(self._options[kind])
         if kind == "v1":
             self._active = StationEndpoint(wire=wire, stats=self.stats, clock=self._clock, time_ns=self._time_ns,
-                                           session_takeover_s=self.session_takeover_s, **options)
+                                           session_takeover_s=self.session_takeover_s, pairing=self.pairing, **options)
         else:
             options.setdefault("on_notice", self._notice)
             self._active = OpenVRStationEndpoint(wire=wire, stats=self.stats, clock=self._clock,
-                                                 session_takeover_s=self.session_takeover_s, **options)
+                                                 session_takeover_s=self.session_takeover_s,
+                                                 bound=self.openvr_bound if self.lock_openvr else None,
+                                                 lock_first=self.lock_openvr, on_bound=self._openvr_bound, **options)
 
-    def _switch_to(self, kind: str, got: tuple[bytes, Address]) -> bool:
-        """Whether to switch to `kind` for datagram `got` (the endpoint in use drops it otherwise)."""
+    def _openvr_bound(self, address: Address) -> None:
+        self.openvr_bound = address
+        self._notice(f"openvr: the text protocol cannot authenticate; goals now come only from {address[0]}:"
+                     f"{address[1]}, the first headset heard, and every other address is ignored until the "
+                     f"station restarts")
+
+    def _switch_to(self, kind: str, got: tuple[bytes, Address]) -> str:
+        """For datagram `got` of protocol `kind`: "switch" to it, "pass" it to the endpoint in use
+        (which drops it as malformed), or "dropped" (counted here: it fails pairing)."""
         if self.requested != "auto":
             self._say_once(f"wrong:{kind}", f"a headset at {got[1][0]}:{got[1][1]} speaks {PROTOCOL_NAMES[kind]}, "
                                             f"but this station was started with --protocol {self.requested}: "
                                             f"its datagrams are dropped (use --protocol auto)")
-            return False
+            return "pass"
+        if kind == "v1" and self.pairing is not None:
+            _, why = self.pairing.open(got[0])
+            if why != "ok":  # an unpaired v1 sender never takes the port from an openvr headset
+                st = self.stats
+                st.received += 1
+                st.bytes_in += len(got[0])
+                setattr(st, why, getattr(st, why) + 1)
+                return "dropped"
+        if kind == "openvr" and self.lock_openvr and self.openvr_bound not in (None, (got[1][0], got[1][1])):
+            self.stats.received += 1
+            self.stats.bytes_in += len(got[0])
+            self.stats.foreign += 1
+            return "dropped"
         last = self.stats.last_receive_time
         if last is not None and self._clock() - last < self.session_takeover_s:
-            return False  # the current headset is live: the other one waits (counted malformed)
+            return "pass"  # the current headset is live: the other one waits (counted malformed)
         self._switch = (kind, got)
-        return True
+        return "switch"
 
     def _say_once(self, key: str, text: str) -> None:
         if key not in self._said:

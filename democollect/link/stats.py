@@ -7,7 +7,8 @@ from typing import Any
 
 # The cumulative counters recorded on /link/stats (schemas/mcap/democollect.LinkStats.json).
 RECORDED_COUNTERS = (
-    "received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete", "sent", "bytes_in", "bytes_out",
+    "received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete", "foreign", "unauthenticated",
+    "bad_tag", "replayed", "sent", "bytes_in", "bytes_out",
 )
 
 
@@ -21,7 +22,12 @@ class LinkStats:
     duplicate: int = 0  # datagrams already delivered or already held (same seq, same fragment)
     malformed: int = 0  # datagrams or reassembled messages that failed to decode
     fragments_incomplete: int = 0  # fragmented messages dropped with fragments missing
-    foreign: int = 0  # datagrams from another session while the current peer session is live
+    foreign: int = 0  # datagrams from another session while the current peer session is live (refused)
+    unauthenticated: int = 0  # v1 datagrams without a tag, to an endpoint that requires one (pairing.py)
+    bad_tag: int = 0  # v1 datagrams whose tag does not verify (wrong pairing code, or altered)
+    replayed: int = 0  # authentic datagrams of a session already replaced, released or refused
+    released: int = 0  # sessions that gave up control (a frame with the release flag)
+    refusals_sent: int = 0  # StationUpdates telling a second headset another one drives
     sessions: int = 0  # peer sessions adopted (1 after the first valid message; +1 on each restart)
     sent: int = 0  # datagrams sent
     messages_sent: int = 0

@@ -28,8 +28,9 @@ import numpy as np
 
 from democollect.geometry import Pose
 from democollect.link.endpoint import Address, HeadsetEndpoint
-from democollect.link.messages import Buttons, EpisodeState, EpisodeStatus, HeadsetFrame, StationUpdate
+from democollect.link.messages import BlockReason, Buttons, EpisodeState, EpisodeStatus, HeadsetFrame, StationUpdate
 from democollect.link.openvr_endpoint import OpenVRHeadsetEndpoint
+from democollect.link.pairing import Pairing
 from democollect.link.scene_sync import HeadsetScene
 from democollect.operators import OperatorObservation, make_operator
 from democollect.recipes import Recipe
@@ -48,6 +49,8 @@ class HeadsetReport:
     presses: int = 0
     last_state: str = "none"
     stats: dict[str, Any] = field(default_factory=dict)
+    station_drops: dict[str, int] = field(default_factory=dict)  # what the station says it dropped (v1)
+    refused: int = 0  # updates saying another headset drives
 
     def to_dict(self) -> dict[str, Any]:
         """Summary figures (not the raw lists)."""
@@ -60,6 +63,8 @@ class HeadsetReport:
             "rtt_ms_p99": float(np.percentile(rtt, 99)) if rtt.size else None,
             "last_state": self.last_state,
             "link": self.stats,
+            "station_drops": self.station_drops,
+            "refused": self.refused,
         }
 
 
@@ -91,10 +96,13 @@ class SimulatedHeadset:
         clock: Callable[[], float] = time.monotonic,
         protocol: str = "v1",
         terminal: Terminal | None = None,
+        pairing: Pairing | str | None = None,
     ) -> None:
         """`endpoint` replaces the UDP endpoint to `station` (e.g. an in-process link's headset
         side); `clock` is the time the headset lives in (monotonic seconds); `protocol` is
-        "v1" or "openvr" (then `terminal`, which may be set later, gives the episode state)."""
+        "v1" or "openvr" (then `terminal`, which may be set later, gives the episode state);
+        `pairing`: the station's pairing (or its code) for v1, None to send untagged (a
+        station run with --insecure)."""
         if protocol not in ("v1", "openvr"):
             raise ValueError(f"a simulated headset speaks v1 or openvr, not {protocol!r}")
         self.recipe = recipe
@@ -109,7 +117,9 @@ class SimulatedHeadset:
                 endpoint = OpenVRHeadsetEndpoint(station, host=host, port=port, origin=tuple(recipe.openvr.origin),
                                                  fingers=recipe.openvr.fingers())
             else:
-                endpoint = HeadsetEndpoint(station, host=host, port=port)
+                if isinstance(pairing, str):
+                    pairing = Pairing(pairing)
+                endpoint = HeadsetEndpoint(station, host=host, port=port, pairing=pairing)
         self.endpoint = endpoint
         self._now = clock
         self.operator = make_operator(operator, recipe, seed)
@@ -169,6 +179,9 @@ class SimulatedHeadset:
                 self._receive_until(target)
         finally:
             self.report()
+            release = getattr(self.endpoint, "release", None)  # v1: give up control (another headset may drive)
+            if release is not None:
+                release()
             self.endpoint.close()
         return self._report
 
@@ -218,8 +231,12 @@ class SimulatedHeadset:
         now_ns = int(self._now() * 1e9)
         rep = self._report
         for u in updates:
-            self.scene.apply(u)
             rep.updates_received += 1
+            rep.station_drops = u.drops.to_dict()
+            if u.goal.reason == BlockReason.OTHER_DRIVER:
+                rep.refused += 1  # another headset drives: this one's goals are not heard
+                continue
+            self.scene.apply(u)
             sent = self._send_ns.pop(u.goal.seq, None)
             if sent is not None:
                 rep.rtts_ns.append(now_ns - sent)

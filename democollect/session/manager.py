@@ -171,6 +171,7 @@ class EpisodeManager:
             "link": "waiting for a headset" if st.link_state == LinkState.UNKNOWN else st.link_state.name.lower(),
             "peer": "{}:{}".format(*st.peer) if st.peer else None,
             "protocol": getattr(st.transport, "protocol", None),
+            "security": _security(st.transport),
             "paused": st.paused,
             "wall_hits": st.stats.wall_hits,
             "objects": sum(1 for o in st.objects() if o.visible),
@@ -418,5 +419,15 @@ class EpisodeManager:
             "backend": self.recipe.robot.backend,
             "headset": c.headset,
             "headset_protocol": str(getattr(self.station.transport, "protocol", None) or "unknown"),
+            "link_security": _security(self.station.transport, with_code=False) or "unknown",
             "start_time_ns": str(self.clock.time_ns()),
         }
+
+
+def _security(transport: object, with_code: bool = True) -> str | None:
+    """Who may drive, as the link says (StationLink.security_status); the pairing code left out of recordings."""
+    status = getattr(transport, "security_status", None)
+    if status is None:
+        return None
+    text = status()
+    return text if with_code else text.split(" (code ")[0]

@@ -21,6 +21,7 @@ from democollect.core.realtime import realtime_priority
 from democollect.core.station import StationCore
 from democollect.link.endpoint import STATION_PORT
 from democollect.link.messages import EpisodeStatus
+from democollect.link.pairing import Pairing
 from democollect.recipes import Recipe
 from democollect.streams import RecordSink
 from democollect.session.manager import EpisodeManager, SessionConfig, SessionSummary
@@ -39,21 +40,31 @@ def _session(
     on_listening: Callable[[tuple[str, int]], None] | None = None,
     protocol: str = "auto",
     objects: str = "truth",
+    insecure: bool = False,
+    on_pairing: Callable[[Pairing, tuple[str, int]], None] | None = None,
 ) -> tuple[SessionSummary, dict]:
     """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures.
 
     `on_listening` is called with the bound (host, port) once the station waits for a real
-    headset. `protocol` is what the station hears ("auto", "v1", "openvr"); a simulated
-    headset speaks openvr when it is "openvr", else v1. Which protocol a headset speaks is
-    told to `on_event` when it is first heard.
+    headset, and `on_pairing` with the link's pairing (its code to show) and that address.
+    `protocol` is what the station hears ("auto", "v1", "openvr"); a simulated
+    headset speaks openvr when it is "openvr", else v1 (paired as a real one). Which
+    protocol a headset speaks is told to `on_event` when it is first heard; who may drive
+    (docs/security.md) at start. `insecure`: no pairing, openvr not bound to one address.
     """
     sim_headset = config.headset == "sim"
     if sim_headset:
         host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
     with open_station(recipe, seed=config.seed, host=host, port=port, protocol=protocol, on_notice=on_event,
-                      objects=objects) as station:
+                      objects=objects, insecure=insecure) as station:
+        link = station.transport
+        if on_event is not None:
+            for line in link.security_lines():
+                on_event(line)
         if on_listening is not None and not sim_headset:
-            on_listening(station.transport.address)
+            on_listening(link.address)
+        if on_pairing is not None and not sim_headset and link.pairing is not None and protocol != "openvr":
+            on_pairing(link.pairing, link.address)
         manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
         if on_manager is not None:
             on_manager(manager)
@@ -136,11 +147,14 @@ def run_record(
     objects: str = "truth",
     live: RecordSink | None = None,
     realtime: bool = False,
+    insecure: bool = False,
+    on_pairing: Callable[[Pairing, tuple[str, int]], None] | None = None,
 ) -> SessionSummary:
     """Record episodes to MCAP files in out_dir/<task>/.
 
     `protocol`: what the headset speaks; `objects`: "truth" or "vision" (sim); `live`: also serve every
-    recorded message there; `realtime`: the loop thread at real-time priority.
+    recorded message there; `realtime`: the loop thread at real-time priority; `insecure`: no pairing
+    (docs/security.md); `on_pairing`: shows the pairing code to the person with the headset.
     """
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
@@ -148,7 +162,7 @@ def run_record(
         realtime=realtime,
     )
     summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening,
-                              protocol=protocol, objects=objects)
+                              protocol=protocol, objects=objects, insecure=insecure, on_pairing=on_pairing)
     return summary
 
 
@@ -166,8 +180,12 @@ def run_teleop(
     protocol: str = "auto",
     objects: str = "truth",
     realtime: bool = False,
+    insecure: bool = False,
+    on_pairing: Callable[[Pairing, tuple[str, int]], None] | None = None,
 ) -> dict:
-    """Run the loop without recording; with a simulated headset, count episode successes."""
+    """Run the loop without recording; with a simulated headset, count episode successes.
+
+    `insecure` and `on_pairing` as for `run_record`."""
     import time
 
     end = None if duration_s is None else time.monotonic() + duration_s
@@ -177,7 +195,7 @@ def run_teleop(
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
     summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening,
-                             protocol=protocol, objects=objects)
+                             protocol=protocol, objects=objects, insecure=insecure, on_pairing=on_pairing)
     kept = summary.kept
     successes = sum(1 for e in kept if e.label == "success")
     return {

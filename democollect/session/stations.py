@@ -17,6 +17,7 @@ from typing import Iterator
 from democollect.core.clock import SimClock, WallClock
 from democollect.core.station import StationCore
 from democollect.link.endpoint import STATION_PORT, in_process_link
+from democollect.link.pairing import Pairing
 from democollect.link.station_link import StationLink
 from democollect.recipes import Recipe
 from democollect.rig import make_rig
@@ -36,20 +37,27 @@ def openvr_options(recipe: Recipe) -> dict:
     }
 
 
+def station_pairing(insecure: bool) -> Pairing | None:
+    """The pairing of a station run: a fresh code, or None with `--insecure`."""
+    return None if insecure else Pairing.new()
+
+
 @contextmanager
 def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT,
                  protocol: str = "auto", on_notice: Callable[[str], None] | None = None,
-                 objects: str = "truth") -> Iterator[StationCore]:
+                 objects: str = "truth", insecure: bool = False) -> Iterator[StationCore]:
     """A ready station core on the wall clock and a bound UDP link; closes everything on exit.
 
     `protocol`: what the headset speaks ("auto": told by its first datagram, "v1",
     "openvr"); `on_notice` hears which one once a headset is heard (link/station_link.py).
     `objects`: where a sim rig's objects come from ("truth" or "vision", rig.make_rig).
+    v1 headsets must pair with the link's fresh code (`core.transport.pairing`), and openvr
+    binds to the first address heard, unless `insecure` (docs/security.md).
     The port is bound first: a port in use fails at once, before hardware is set up.
     """
     with ExitStack() as stack:
         endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
-                               on_notice=on_notice)
+                               on_notice=on_notice, pairing=station_pairing(insecure), lock_openvr=not insecure)
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=seed, objects=objects)
         stack.callback(rig.close)
@@ -59,13 +67,15 @@ def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int
 @contextmanager
 def open_sim_station(recipe: Recipe, seed: int = 0, operator: str = "scripted",
                      rate_hz: float | None = None, cameras: bool = False,
-                     protocol: str = "v1", objects: str = "truth") -> Iterator[tuple[StationCore, object]]:
+                     protocol: str = "v1", objects: str = "truth",
+                     insecure: bool = False) -> Iterator[tuple[StationCore, object]]:
     """A station core on a sim clock, with a simulated headset on the other end of an in-process link.
 
     Yields (core, headset); the headset's frames are timers of the core's clock, so
     stepping the core runs both. `cameras`: render the recipe's cameras (for recording).
     `protocol`: what the headset speaks ("v1" or "openvr"; the station detects it). An
-    openvr headset reads the episode from its `terminal`, which the caller sets.
+    openvr headset reads the episode from its `terminal`, which the caller sets. The v1
+    headset pairs with the station as a real one does, unless `insecure`.
     """
     from democollect.operators.sim_headset import SimulatedHeadset
 
@@ -75,11 +85,13 @@ def open_sim_station(recipe: Recipe, seed: int = 0, operator: str = "scripted",
         from democollect.link.openvr_endpoint import OpenVRHeadsetEndpoint
 
         station_wire, headset_wire = memory_pipe()
-        station_end = StationLink(wire=station_wire, openvr=openvr_options(recipe), clock=clock.now, time_ns=clock.time_ns)
+        station_end = StationLink(wire=station_wire, openvr=openvr_options(recipe), clock=clock.now, time_ns=clock.time_ns,
+                                  lock_openvr=not insecure)
         headset_end = OpenVRHeadsetEndpoint(station_wire.address, wire=headset_wire, origin=tuple(recipe.openvr.origin),
                                             fingers=recipe.openvr.fingers(), clock=clock.now)
     else:
-        station_end, headset_end = in_process_link(clock=clock.now, time_ns=clock.time_ns)
+        station_end, headset_end = in_process_link(clock=clock.now, time_ns=clock.time_ns,
+                                                   pairing=station_pairing(insecure))
     with ExitStack() as stack:
         stack.callback(station_end.close)
         stack.callback(headset_end.close)
@@ -104,7 +116,8 @@ def sim_headset_thread(recipe: Recipe, station: StationCore, operator: str, seed
     sys.setswitchinterval(0.0005)
     port = station.transport.address[1]
     headset = SimulatedHeadset(recipe, ("127.0.0.1", port), operator=operator, rate_hz=rate_hz, seed=seed,
-                               protocol=protocol, terminal=terminal)  # type: ignore[arg-type]
+                               protocol=protocol, terminal=terminal,  # type: ignore[arg-type]
+                               pairing=getattr(station.transport, "pairing", None))
     thread = threading.Thread(target=headset.run, name="sim-headset", daemon=True)
     thread.start()
     try:

@@ -35,6 +35,11 @@ class StatusView:
         self._listening: list[str] = []
         self._status: dict | None = None
 
+    @property
+    def listening_lines(self) -> list[str]:
+        """The `listening` rows shown now."""
+        return list(self._listening)
+
     def listening(self, lines: list[str]) -> None:
         """Where the station listens (one line per address): the panel's `listening` row.
 
@@ -125,7 +130,8 @@ def _line(s: dict) -> str:
     return (
         f"{s.get('task')} episode {_episode_text(s)} [{s.get('state')}] {s.get('elapsed_s', 0):.1f} s, "
         f"loop {s.get('loop_hz', 0):.0f} Hz, link {s.get('link')}{' (paused)' if s.get('paused') else ''}"
-        f"{' ' + str(s.get('protocol')) if s.get('protocol') else ''}, "
+        f"{' ' + str(s.get('protocol')) if s.get('protocol') else ''}"
+        f"{' [' + str(s['security']).split(' (code ')[0] + ']' if s.get('security') else ''}, "  # no code in logs
         f"wall hits {s.get('wall_hits', 0)}, objects {s.get('objects', 0)}, kept {_kept_text(s)}"
     )
 
@@ -146,6 +152,8 @@ def _panel(s: dict, interactive: bool, listening: list[str] = ()):
     link = str(s.get("link")) + (f" ({s.get('peer')})" if s.get("peer") else "") + ("  PAUSED" if s.get("paused") else "")
     link += f"  protocol {s.get('protocol')}" if s.get("protocol") else ""
     t.add_row("link", escape(link))
+    if s.get("security"):
+        t.add_row("security", escape(str(s["security"])))
     t.add_row("wall hits", str(s.get("wall_hits", 0)))
     t.add_row("objects", str(s.get("objects", 0)))
     t.add_row("kept", escape(_kept_text(s)))
