@@ -53,7 +53,7 @@ def test_a_headset_in_another_process_drives_the_station() -> None:
     port = _free_port()
     station = subprocess.Popen(
         [*CLI, "teleop", "--task", "pick_place", "--headset", "udp", "--host", "127.0.0.1", "--port", str(port),
-         "--duration", "8", "--json"],
+         "--duration", "15", "--json"],  # the headset starts once the station shows its pairing code
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
     try:

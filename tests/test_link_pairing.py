@@ -353,3 +353,21 @@ def test_forged_and_replayed_goals_from_another_process_never_move_the_sim_robot
             assert link.stats.sessions == 2
         finally:
             again.close()
+
+
+def test_the_tag_vector_in_docs_protocol_md_is_what_the_station_computes() -> None:
+    import re
+    from pathlib import Path
+
+    from democollect.link.pairing import derive_key
+    from tests.test_link_codec import example_headset_frame
+
+    text = (Path(__file__).resolve().parent.parent / "docs" / "protocol.md").read_text()
+    tag = re.search(r"<!-- tag-example -->\s*```text\n(.*?)```", text, re.S)
+    key = re.search(r"The key is\s*`([0-9a-f ]+)`", text)
+    assert tag and key, "docs/protocol.md lost its tag test vector"
+    assert derive_key("K7QM-4XPA") == bytes.fromhex(key.group(1))
+    (plain,) = encode_datagrams(example_headset_frame())
+    sealed = Pairing("K7QM-4XPA").seal(plain)
+    assert len(sealed) == 142 and sealed[26] == 1 and sealed[:26] == plain[:26] and sealed[27:126] == plain[27:]
+    assert sealed[126:] == bytes.fromhex(tag.group(1))

@@ -89,7 +89,7 @@ class Pairing:
 
     def tag(self, body: bytes) -> bytes:
         """The 16-byte tag of a datagram body (header with flag bit 0 set, then the payload chunk)."""
-        return hmac.new(self._key, body, hashlib.sha256).digest()[:TAG_SIZE]
+        return hmac.digest(self._key, body, "sha256")[:TAG_SIZE]  # OpenSSL's one-shot: half hmac.new's cost
 
     def seal(self, datagram: bytes) -> bytes:
         """A datagram with flag bit 0 set and its tag appended."""
