@@ -39,6 +39,7 @@ START_FIELDS = (
     "backend",
     "headset",
     "headset_protocol",  # v1 or openvr (what the headset spoke when the episode started)
+    "link_security",  # paired, openvr bound to an address, or insecure (never the pairing code)
     "start_time_ns",
 )
 # ... and only at close (written with the start fields in a final record).
