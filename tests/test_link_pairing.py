@@ -371,3 +371,39 @@ def test_the_tag_vector_in_docs_protocol_md_is_what_the_station_computes() -> No
     sealed = Pairing("K7QM-4XPA").seal(plain)
     assert len(sealed) == 142 and sealed[26] == 1 and sealed[:26] == plain[:26] and sealed[27:126] == plain[27:]
     assert sealed[126:] == bytes.fromhex(tag.group(1))
+
+
+def test_the_station_says_who_may_drive_and_insecure_says_so_loudly() -> None:
+    station_wire, _ = memory_pipe()
+    paired = StationLink(wire=station_wire, pairing=Pairing("K7QM-4XPA"))
+    assert paired.secure and paired.security_status() == "paired (code K7QM-4XPA)"
+    assert any("must pair" in line for line in paired.security_lines())
+    open_link = StationLink(wire=station_wire)
+    assert not open_link.secure and open_link.security_status().startswith("INSECURE")
+    assert any(line.startswith("INSECURE") for line in open_link.security_lines())
+    text_only = StationLink(wire=station_wire, protocol="openvr", pairing=Pairing("K7QM-4XPA"))
+    assert text_only.security_lines() == [line for line in text_only.security_lines() if "openvr" in line]
+    assert "first headset address" in text_only.security_status()
+
+
+def test_the_headset_command_needs_the_code_or_insecure() -> None:
+    from click.testing import CliRunner
+
+    from democollect.cli import main
+
+    result = CliRunner().invoke(main, ["headset", "--station", "127.0.0.1:9", "--duration", "0.1"])
+    assert result.exit_code == 2 and "--pairing-code" in result.output
+    result = CliRunner().invoke(main, ["headset", "--station", "127.0.0.1:9", "--pairing-code", "nope"])
+    assert result.exit_code == 2 and "pairing code" in result.output
+
+
+def test_the_qr_code_holds_the_address_and_the_code() -> None:
+    pytest.importorskip("segno")
+    from democollect.session.pairing_view import pairing_lines, qr_text
+
+    p = Pairing("K7QM-4XPA")
+    assert p.uri("10.0.0.5", 8001) == "democollect://pair?host=10.0.0.5&port=8001&code=K7QM-4XPA"
+    qr = qr_text(p.uri("10.0.0.5", 8001))
+    assert qr is not None and len(qr.splitlines()) > 10 and "█" in qr
+    lines = pairing_lines(p, "10.0.0.5", 8001)
+    assert lines[0].startswith("pairing code: K7QM-4XPA") and lines[1] == qr.rstrip("\n")
