@@ -407,3 +407,17 @@ def test_the_qr_code_holds_the_address_and_the_code() -> None:
     assert qr is not None and len(qr.splitlines()) > 10 and "█" in qr
     lines = pairing_lines(p, "10.0.0.5", 8001)
     assert lines[0].startswith("pairing code: K7QM-4XPA") and lines[1] == qr.rstrip("\n")
+
+
+def test_unauthenticated_text_never_takes_the_port_from_a_paired_headset() -> None:
+    from democollect.link.openvr_endpoint import OpenVRHeadsetEndpoint
+
+    p = Pairing.new()
+    now = [0.0]
+    station_wire, headset_wire = memory_pipe()
+    link = StationLink(wire=station_wire, pairing=p, clock=lambda: now[0])
+    HeadsetEndpoint(station_wire.address, wire=headset_wire, pairing=p).send(HeadsetFrame(goal_pose=Pose([0.5, 0, 0.3])))
+    assert len(link.poll()) == 1 and link.protocol == "v1"
+    now[0] = 60.0  # the paired headset went quiet long ago
+    OpenVRHeadsetEndpoint(station_wire.address, wire=headset_wire).send(HeadsetFrame(goal_pose=Pose([0.2, 0, 0.3])))
+    assert link.poll() == [] and link.protocol == "v1" and link.stats.foreign == 1

@@ -19,6 +19,8 @@ Security (docs/security.md): with a `pairing`, v1 datagrams must carry a valid t
 datagram that verifies. The text protocol cannot authenticate: with `lock_openvr` (on by
 default when paired) the first openvr address heard is the only one ever heard in that
 protocol, for the life of the link; every other address is ignored (counted foreign).
+Once a paired v1 headset has been heard, no openvr datagram is heard at all: unauthenticated
+text never takes the robot from a paired headset.
 """
 
 from __future__ import annotations
@@ -137,6 +139,7 @@ class StationLink(OnWire):
         self.pairing = pairing
         self.lock_openvr = pairing is not None if lock_openvr is None else lock_openvr
         self.openvr_bound: Address | None = None  # the one openvr headset address heard (lock_openvr)
+        self._paired_heard = False  # a paired v1 headset was heard: openvr is shut out (lock_openvr)
         if protocol != "auto":
             self._start(protocol, None)
 
@@ -161,7 +164,8 @@ class StationLink(OnWire):
                          "INSECURE (--insecure): pairing is off; any machine that reaches this port can drive the robot")
         if self.requested != "v1":
             lines.append("the reference app's text protocol (openvr) cannot authenticate: " + (
-                "the station takes goals only from the first openvr headset address it hears and ignores all others"
+                "the station takes goals only from the first openvr headset address it hears and ignores all others "
+                "(and none at all once a paired v1 headset has been heard)"
                 if self.lock_openvr else "any address takes over after the current headset goes quiet"))
         return lines
 
@@ -195,6 +199,8 @@ class StationLink(OnWire):
             self._switch = None
             self._start(kind, first)
             frames += self._active.poll()
+        if frames and self._active.protocol == "v1" and self.pairing is not None:
+            self._paired_heard = True
         if frames and self._heard != self._active.protocol:
             self._heard = self._active.protocol
             peer = self.stats.peer
@@ -268,7 +274,9 @@ class StationLink(OnWire):
                 st.bytes_in += len(got[0])
                 setattr(st, why, getattr(st, why) + 1)
                 return "dropped"
-        if kind == "openvr" and self.lock_openvr and self.openvr_bound not in (None, (got[1][0], got[1][1])):
+        if kind == "openvr" and self.lock_openvr and (self.openvr_bound not in (None, (got[1][0], got[1][1]))
+                                                      or (self.openvr_bound is None and self._paired_heard)):
+            # unauthenticated text never takes over from a paired headset, nor from the bound address
             self.stats.received += 1
             self.stats.bytes_in += len(got[0])
             self.stats.foreign += 1
