@@ -34,6 +34,7 @@ from democollect.link.stats import LinkStats
 STATION_PORT = 8001
 HEADSET_PORT = 8000
 REFUSAL_INTERVAL_S = 0.25  # a refused headset hears why at most this often
+REFUSALS_PER_S = 20  # and all refused senders together at most this often (no reflector for a flood)
 
 In = TypeVar("In", HeadsetFrame, StationUpdate)
 Out = TypeVar("Out", HeadsetFrame, StationUpdate)
@@ -215,6 +216,7 @@ class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
         super().__init__(host, port, **options)
         self._last_sent: StationUpdate | None = None
         self._refusal_times: dict[Address, float] = {}
+        self._last_refusal = float("-inf")
 
     @property
     def last_goal_time(self) -> float | None:
@@ -236,14 +238,14 @@ class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
 
     def _refused(self, addr: Address, now: float) -> None:
         """Tell a second headset that another one drives: a StationUpdate with goal status
-        blocked / other_driver, at most 4 a second to one address (no scene: it does not drive)."""
+        blocked / other_driver, at most 4 a second to one address and 20 in all (no scene: it does not drive)."""
         addr = (addr[0], addr[1])
         last = self._refusal_times.get(addr)
-        if last is not None and now - last < REFUSAL_INTERVAL_S:
+        if (last is not None and now - last < REFUSAL_INTERVAL_S) or now - self._last_refusal < 1.0 / REFUSALS_PER_S:
             return
         if len(self._refusal_times) >= 64:
             self._refusal_times.clear()
-        self._refusal_times[addr] = now
+        self._refusal_times[addr] = self._last_refusal = now
         base = self._last_sent or StationUpdate()
         text = "another headset is driving: wait until it releases control or goes quiet"
         refusal = StationUpdate(hand_pose=base.hand_pose, gripper_width=base.gripper_width,
