@@ -671,6 +671,16 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     _bench_out("bench latency", result, as_json)
 
 
+@bench.command("pairing")
+@click.option("--datagrams", default=20000, show_default=True, type=click.IntRange(min=1))
+@click.option("--json", "as_json", is_flag=True)
+def bench_pairing_cmd(datagrams: int, as_json: bool) -> None:
+    """The receive path's cost per datagram with the pairing tag checked, beside without it."""
+    from democollect.bench.pairing_bench import bench_pairing
+
+    _bench_out("bench pairing", bench_pairing(datagrams=datagrams), as_json)
+
+
 @bench.command("record")
 @click.option("--seconds", default=5.0, show_default=True, type=float)
 @click.option("--json", "as_json", is_flag=True)

@@ -421,3 +421,10 @@ def test_unauthenticated_text_never_takes_the_port_from_a_paired_headset() -> No
     now[0] = 60.0  # the paired headset went quiet long ago
     OpenVRHeadsetEndpoint(station_wire.address, wire=headset_wire).send(HeadsetFrame(goal_pose=Pose([0.2, 0, 0.3])))
     assert link.poll() == [] and link.protocol == "v1" and link.stats.foreign == 1
+
+
+def test_bench_pairing_feeds_every_stream_and_drops_the_unkeyed_one() -> None:
+    from democollect.bench.pairing_bench import bench_pairing
+
+    out = bench_pairing(datagrams=200, rounds=1)  # it checks what each receiver accepted itself
+    assert out["datagrams"] == 200 and out["paired_over_plain"] > 0 and out["unkeyed_over_plain"] > 0
