@@ -1,4 +1,4 @@
-"""The headset link: messages, the binary codec (protocol v1), fragmentation, UDP endpoints, scene sync.
+"""The headset link: messages, the binary codec (protocol v1), fragmentation, pairing, UDP endpoints, scene sync.
 
 Nothing here knows pybullet or the sim. The protocol itself is specified in docs/protocol.md.
 """
@@ -37,6 +37,7 @@ from democollect.link.messages import (
     GoalFeedback,
     GoalStatus,
     HeadsetFrame,
+    LinkDrops,
     LinkState,
     Message,
     ObjectCreate,
@@ -44,6 +45,7 @@ from democollect.link.messages import (
     ObjectUpdate,
     StationUpdate,
 )
+from democollect.link.pairing import Pairing, PairingError
 from democollect.link.receiver import Receiver, SequenceWindow
 from democollect.link.scene_sync import HeadsetScene, SceneDelta, SceneSync
 from democollect.link.stats import LinkStats
@@ -51,9 +53,9 @@ from democollect.link.stats import LinkStats
 __all__ = [
     "BUTTON_NAMES", "FINGER_NAMES", "HEADER_SIZE", "HEADSET_PORT", "MAX_FRAGMENT_PAYLOAD", "STATION_PORT", "VERSION",
     "BlockReason", "Buttons", "CodecError", "EpisodeLabel", "EpisodeState", "EpisodeStatus", "GoalFeedback",
-    "GoalStatus", "HeadsetEndpoint", "HeadsetFrame", "HeadsetScene", "LinkEndpoint", "LinkState", "LinkStats",
-    "Message", "ObjectCreate", "ObjectDescriptor", "ObjectUpdate", "Reassembler", "Receiver", "SceneDelta",
-    "SceneSync", "SequenceWindow", "StationEndpoint", "StationUpdate",
+    "GoalStatus", "HeadsetEndpoint", "HeadsetFrame", "HeadsetScene", "LinkDrops", "LinkEndpoint", "LinkState",
+    "LinkStats", "Message", "ObjectCreate", "ObjectDescriptor", "ObjectUpdate", "Pairing", "PairingError",
+    "Reassembler", "Receiver", "SceneDelta", "SceneSync", "SequenceWindow", "StationEndpoint", "StationUpdate",
     "decode_datagram", "decode_header", "decode_headset_frame", "decode_payload", "decode_station_update",
     "encode_datagrams", "encode_headset_frame", "encode_payload", "encode_station_update", "new_session_id", "split",
 ]
