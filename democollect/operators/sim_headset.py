@@ -13,6 +13,10 @@ to read the episode state from and to press start/stop on.
 It runs in real time in its own thread (`run`, over UDP or any headset endpoint), or on a
 sim clock (`drive_on`): each frame is then a timer of the clock, so a sim run interleaves
 headset and station deterministically.
+
+In v1 it pairs as a headset app does, with the station's code (`pairing`), and releases
+control when `run` ends. Told that another headset drives, it keeps saying hello (no goals)
+until the station takes it; its report keeps the drop counts the station last sent.
 """
 
 from __future__ import annotations
