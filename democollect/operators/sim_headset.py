@@ -15,8 +15,9 @@ sim clock (`drive_on`): each frame is then a timer of the clock, so a sim run in
 headset and station deterministically.
 
 In v1 it pairs as a headset app does, with the station's code (`pairing`), and releases
-control when `run` ends. Told that another headset drives, it keeps saying hello (no goals)
-until the station takes it; its report keeps the drop counts the station last sent.
+control when `run` ends. A refusal (another headset drives) is counted and not applied to
+its scene; its frames are heard once the station takes it. Its report keeps the drop counts
+the station last sent.
 """
 
 from __future__ import annotations
