@@ -631,6 +631,52 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     _bench_out("bench latency", result, as_json)
 
 
+@bench.command("overload")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="what the simulated headset speaks")
+@click.option("--max", "max_objects", default=10_000, show_default=True, type=click.IntRange(min=1),
+              help="stop at this many objects")
+@click.option("--spawn-rate", default=4.0, show_default=True, type=click.FloatRange(min=0, min_open=True),
+              help="blocks added a second (the paper: 4)")
+@click.option("--rate", "rate_hz", default=90.0, show_default=True, type=click.FloatRange(min=0, min_open=True),
+              help="the headset's frame rate (Hz)")
+@click.option("--bandwidth", "bandwidth_bits", default=None, type=click.FloatRange(min=100_000),
+              help="cap on what the station sends (bits/s; default: none)")
+@click.option("--hold", "hold_s", default=3.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="seconds each measured count is held")
+@click.option("--json", "as_json", is_flag=True)
+@click.option("--plot", "plot_png", default=None, type=click.Path(dir_okay=False), help="write a PNG of rate and pose age")
+def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
+                       hold_s: float, as_json: bool, plot_png: str | None) -> None:
+    """The paper's overload test: random moving blocks added until --max, through the real link."""
+    from democollect.bench.overload_bench import bench_overload, milestones_time_s
+
+    try:
+        with _working("bench overload", milestones_time_s(max_objects, spawn_rate, hold_s), enabled=not as_json):
+            result = bench_overload(protocol=protocol, max_objects=max_objects, spawn_rate=spawn_rate,
+                                    rate_hz=rate_hz, bandwidth_bits=bandwidth_bits, hold_s=hold_s)
+    except ValueError as err:  # a bad figure given on the command line
+        raise DemocollectError(str(err)) from None
+    if plot_png:
+        from democollect.bench.overload_plot import plot_overload
+
+        plot_overload(result, plot_png)
+    if as_json:
+        _echo_json(result)
+    else:
+        _bench_out("bench overload", result, False)
+        _table("per object count", [
+            (str(c["objects"]), f"rate {c['rate_hz_mean']:.1f} Hz (1% low {c['rate_hz_p1_low']:.1f}, headset "
+                           f"{c['headset_rate_hz_p1_low']:.1f}), refreshed {100 * c['refreshed_share']:.0f}%, "
+                           f"{c['bytes_per_s'] * 8 / 1e6:.1f} Mbit/s, pose age p99 {_ms(c['pose_age_ms_p99'])} "
+                           f"(near hand {_ms(c['pose_age_ms_p99_near_hand'])})")
+            for c in result["counts"]])
+
+
+def _ms(v: float | None) -> str:
+    return "-" if v is None else f"{v:.0f} ms"
+
+
 @bench.command("record")
 @click.option("--seconds", default=5.0, show_default=True, type=float)
 @click.option("--json", "as_json", is_flag=True)

@@ -352,6 +352,8 @@ class RatesSpec(_Strict):
     record_fps: Positive = 30.0
     physics_hz: Annotated[float, Field(ge=240)] = 240.0
     scene_tick_hz: Positive = 30.0
+    # a cap on what the station sends the headset (bits/s; None: no cap), link/bandwidth.py
+    scene_bandwidth_bits: Annotated[float, Field(ge=100_000)] | None = None
 
 
 FiveFloats = Annotated[list[float], Field(min_length=5, max_length=5)]

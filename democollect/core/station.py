@@ -329,10 +329,13 @@ class StationCore:
 
     def _send_update(self, now: float) -> None:
         backend = self.rig.backend
-        delta = self.sync.step(self._objects, self._headset_known, self._headset_unknown)
+        hand = backend.arm.get_pose()
+        budget = getattr(self.transport, "scene_budget", None)  # the link's, under its bandwidth cap
+        delta = self.sync.step(self._objects, self._headset_known, self._headset_unknown, now=now,
+                               hand=hand.position, budget=budget() if budget is not None else None)
         msg = delta.apply_to(
             StationUpdate(
-                hand_pose=backend.arm.get_pose(),
+                hand_pose=hand,
                 gripper_width=backend.gripper.get_gripper_width(),
                 goal=self._feedback,
                 episode=self._episode_status(),

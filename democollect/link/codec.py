@@ -25,6 +25,7 @@ from democollect.geometry import (
     world_vector_to_unity,
 )
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD, split
+from democollect.link.key_blocks import KeyBlockCache
 from democollect.link.messages import (
     BlockReason,
     Buttons,
@@ -38,9 +39,9 @@ from democollect.link.messages import (
     Message,
     ObjectCreate,
     ObjectDescriptor,
-    ObjectUpdate,
     StationUpdate,
 )
+from democollect.link.object_rows import ObjectRows, rows_of
 
 MAGIC = b"DC"
 VERSION = 1
@@ -160,6 +161,16 @@ def _rows_to_poses(w: np.ndarray) -> list[Pose]:
     return out
 
 
+def normalise_quaternions(w: np.ndarray) -> None:
+    """Normalise the quaternions (columns 3..6) of world rows in place, as Pose does (unit
+    length, w >= 0), all at once; raises CodecError for a zero one."""
+    q = w[:, 3:7]
+    n = np.sqrt(np.einsum("ij,ij->i", q, q))
+    if n.size and n.min() < 1e-6:
+        raise CodecError("pose with a zero quaternion")
+    q /= np.where(q[:, 3] < 0, -n, n)[:, None]
+
+
 def _pose(position: np.ndarray, unit_quat: np.ndarray) -> Pose:
     # Pose.__post_init__ re-normalises with numpy (~15 us a pose on the station machine);
     # these are already normalised above, so build the frozen dataclass directly.
@@ -195,11 +206,25 @@ def _put_count(out: bytearray, n: int, what: str) -> None:
     out += _U16.pack(n)
 
 
-def _put_keys(out: bytearray, keys: Iterable[str], what: str) -> None:
+def _put_keys(out: bytearray, keys: Iterable[str], what: str, cache: KeyBlockCache | None = None) -> None:
     keys = list(keys)
+    if cache is not None:
+        out += cache.encoded(keys, lambda ks: _keys_block(ks, what))
+    else:
+        out += _keys_block(keys, what)
+
+
+def _keys_block(keys: list[str], what: str) -> bytes:
+    out = bytearray()
     _put_count(out, len(keys), what)
     for k in keys:
         _put_str(out, k, "key")
+    return bytes(out)
+
+
+# The headset's known keys, the same in frame after frame (key_blocks.py): one cache each way.
+_KNOWN_OUT = KeyBlockCache()
+_KNOWN_IN = KeyBlockCache()
 
 
 class _Reader:
@@ -236,8 +261,14 @@ class _Reader:
         self.off = end
         return s
 
-    def keys(self) -> list[str]:
-        return [self.str() for _ in range(self.u16())]
+    def keys(self, cache: KeyBlockCache | None = None) -> list[str]:
+        if cache is None:
+            return self._keys()[0]
+        keys, self.off = cache.decoded(self.buf, self.off, self._keys)
+        return keys
+
+    def _keys(self) -> tuple[list[str], int]:
+        return [self.str() for _ in range(self.u16())], self.off
 
     def floats(self, n: int) -> np.ndarray:
         end = self.off + 4 * n
@@ -276,7 +307,7 @@ def encode_headset_frame(m: HeadsetFrame) -> bytes:
         )
     except struct.error as e:
         raise ValueError(f"HeadsetFrame field out of range: {e}") from None
-    _put_keys(out, m.known_keys, "known keys")
+    _put_keys(out, m.known_keys, "known keys", _KNOWN_OUT)
     _put_keys(out, m.unknown_keys, "unknown keys")
     return bytes(out)
 
@@ -305,7 +336,7 @@ def decode_headset_frame(payload: bytes) -> HeadsetFrame:
         controller_pose=controller,
         buttons=Buttons.from_levels(levels, v[16:21]),
         finger_bends=bends,
-        known_keys=r.keys(),
+        known_keys=r.keys(_KNOWN_IN),
         unknown_keys=r.keys(),
         station_seq_ack=v[22],
         goal_valid=not flags & _FLAG_NO_GOAL,
@@ -323,11 +354,9 @@ def encode_station_update(m: StationUpdate) -> bytes:
     n = len(objects)
     # The hand (row 0, zero velocities) and every object convert in one product.
     h = m.hand_pose
-    parts = [h.position, h.orientation, _ZEROS6]
-    for o in objects:
-        parts += (o.pose.position, o.pose.orientation, o.velocity, o.angular_velocity)
     try:
-        rows = np.concatenate(parts).reshape(n + 1, _UPDATE_FLOATS) @ _TO_UNITY_T
+        hand = np.concatenate((h.position, h.orientation, _ZEROS6))
+        rows = np.vstack((hand, rows_of(objects))) @ _TO_UNITY_T
     except ValueError as err:
         raise ValueError(f"object update with a badly shaped pose or velocity: {err}") from None
     try:
@@ -342,7 +371,7 @@ def encode_station_update(m: StationUpdate) -> bytes:
     except struct.error as err:
         raise ValueError(f"StationUpdate field out of range: {err}") from None
     _put_text(out, g.text)
-    _put_keys(out, (o.key for o in objects), "object updates")
+    _put_keys(out, objects.keys if isinstance(objects, ObjectRows) else [o.key for o in objects], "object updates")
     if n:
         out += rows[1:].astype("<f4").tobytes()
     _put_count(out, len(m.creates), "creates")
@@ -387,10 +416,11 @@ def decode_station_update(payload: bytes) -> StationUpdate:
     if not math.isfinite(rows.sum()):  # one reduction catches any NaN or infinity
         raise CodecError("hand pose or object update with a non-finite value")
     w = rows @ _TO_WORLD_T
-    hand, *poses = _rows_to_poses(w)
-    objects = [ObjectUpdate(k, p, w[i, 7:10], w[i, 10:13]) for i, (k, p) in enumerate(zip(keys, poses), 1)]
+    normalise_quaternions(w)
+    hand = _pose(w[0, 0:3], w[0, 3:7])
     return StationUpdate(
-        hand_pose=hand, gripper_width=v[7], goal=goal, objects=objects, creates=creates, deletes=deletes, episode=episode
+        hand_pose=hand, gripper_width=v[7], goal=goal, objects=ObjectRows(keys, w[1:]), creates=creates,
+        deletes=deletes, episode=episode,
     )
 
 

@@ -10,6 +10,9 @@ as a new v1 session would. Datagrams it cannot place are counted as malformed. W
 `protocol="v1"` or `"openvr"` only that protocol is heard (the other counted malformed,
 and said once).
 
+`bandwidth_bits` caps what the station sends (link/bandwidth.py): `scene_budget()` tells
+the core how many object bytes the next update may carry.
+
 `on_notice` hears, once each: which protocol a headset speaks when it is first heard (or
 takes over), a headset speaking a protocol the station was told not to, and the
 openvr endpoint's warning when a scene outgrows the app's datagram.
@@ -22,16 +25,20 @@ from collections import deque
 from collections.abc import Callable
 from typing import Any
 
-from democollect.link.codec import MAGIC, VERSION
+from democollect.link.bandwidth import BandwidthCap
+from democollect.link.codec import HEADER_SIZE, MAGIC, VERSION
 from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
 from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
 from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.openvr_endpoint import OpenVRStationEndpoint
+from democollect.link.scene_budget import OPENVR_BUDGET, V1_BUDGET, V1_FIXED_BYTES, SceneBudget
 from democollect.link.stats import LinkStats
 
 PROTOCOLS = ("auto", "v1", "openvr")
 PROTOCOL_NAMES = {"v1": "democollect v1 (binary)", "openvr": "the reference app's text protocol (openvr)"}
 _V1_START = MAGIC + bytes([VERSION])
+_OPENVR_FIXED = 200  # the index and _hand lines of a text update, a generous bound
 
 
 def sniff(datagram: bytes) -> str | None:
@@ -99,6 +106,7 @@ class StationLink(OnWire):
         time_ns: Callable[[], int] = time.time_ns,
         session_takeover_s: float = 0.5,
         rcvbuf: int = 1 << 20,
+        bandwidth_bits: float | None = None,
     ) -> None:
         if protocol not in PROTOCOLS:
             raise ValueError(f"protocol must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
@@ -118,6 +126,7 @@ class StationLink(OnWire):
         self._switch: tuple[str, tuple[bytes, Address]] | None = None
         self._said: set[str] = set()
         self._heard: str | None = None  # the protocol last announced as heard
+        self.cap = BandwidthCap(bandwidth_bits, clock=clock) if bandwidth_bits else None
         if protocol != "auto":
             self._start(protocol, None)
 
@@ -154,8 +163,24 @@ class StationLink(OnWire):
         return frames
 
     def send(self, msg: StationUpdate) -> int:
-        """Send to the headset in its protocol (0 before one is heard)."""
-        return 0 if self._active is None else self._active.send(msg)
+        """Send to the headset in its protocol (0 before one is heard); the bytes count against the cap."""
+        if self._active is None:
+            return 0
+        sent = self._active.send(msg)
+        if self.cap is not None:
+            self.cap.spend(sent)
+        return sent
+
+    def scene_budget(self) -> SceneBudget:
+        """The object budget of the next update: the protocol's message, less under the bandwidth cap."""
+        openvr = self.protocol == "openvr"
+        budget = OPENVR_BUDGET if openvr else V1_BUDGET
+        if self.cap is None:
+            return budget
+        tokens = self.cap.available()
+        if not openvr:  # v1 spends a 28-byte header on every 1200 bytes of payload
+            tokens = tokens * MAX_FRAGMENT_PAYLOAD // (MAX_FRAGMENT_PAYLOAD + HEADER_SIZE)
+        return budget.capped(tokens - (_OPENVR_FIXED if openvr else V1_FIXED_BYTES))
 
     def wait_readable(self, timeout_s: float) -> bool:
         """Block up to `timeout_s` for input."""

@@ -34,8 +34,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from democollect.geometry import Pose
-from democollect.link.codec import CodecError, from_wire_frame, rows_to_poses, to_wire_frame
-from democollect.link.messages import ObjectCreate, ObjectDescriptor, ObjectUpdate, StationUpdate
+from democollect.link.codec import CodecError, from_wire_frame, normalise_quaternions, rows_to_poses, to_wire_frame
+from democollect.link.key_blocks import KeyBlockCache
+from democollect.link.messages import ObjectCreate, ObjectDescriptor, StationUpdate
+from democollect.link.object_rows import ObjectRows, rows_of
 
 MAX_DATAGRAM = 65507  # the largest UDP payload over IPv4: the app receives one datagram per message
 DEFAULT_ORIGIN = (0.6, 0.0, 0.0)  # world position of the app's Unity origin on the reference rig
@@ -63,10 +65,8 @@ def _nums(values) -> str:  # type: ignore[no-untyped-def]
 def wire_rows(m: StationUpdate, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> np.ndarray:
     """(1 + n, 13) wire-frame rows: the hand (zero velocities), then every object of `m`."""
     h = m.hand_pose
-    parts = [h.position, h.orientation, np.zeros(6)]
-    for o in m.objects:
-        parts += (o.pose.position, o.pose.orientation, o.velocity, o.angular_velocity)
-    return to_wire_frame(np.concatenate(parts).reshape(len(m.objects) + 1, 13), origin)
+    hand = np.concatenate((h.position, h.orientation, np.zeros(6)))
+    return to_wire_frame(np.vstack((hand, rows_of(m.objects))), origin)
 
 
 _OBJECT_FMT = "%s\t%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g,%.6g\t%.6g,%.6g,%.6g"
@@ -107,7 +107,8 @@ def encode_station_update_text(m: StationUpdate, index: int,
     lines += [f"_deleteItem\t{k}" for k in m.deletes if key_ok(k)]
     lines += [create_line(c) for c in m.creates if key_ok(c.key)]
     sent = [i for i, o in enumerate(m.objects) if key_ok(o.key)]
-    lines += object_lines([o.key for o in m.objects], rows[1:], sent)
+    keys = m.objects.keys if isinstance(m.objects, ObjectRows) else [o.key for o in m.objects]
+    lines += object_lines(keys, rows[1:], sent)
     lines.append(hand_line(rows[0], m.gripper_width))
     return "\n".join(lines).encode("utf-8")
 
@@ -135,7 +136,7 @@ def decode_station_update_text(data: bytes, origin: tuple[float, float, float] =
     except (UnicodeDecodeError, ValueError):
         raise CodecError("not a station text message (the first line must be the message index)") from None
     keys: list[str] = []
-    rows: list[list[float]] = []
+    numbers: list[str] = []  # every object line's 13 numbers, as text, converted at once below
     hand_row: list[float] | None = None
     width = 0.0
     creates, deletes = [], []
@@ -151,18 +152,35 @@ def decode_station_update_text(data: bytes, origin: tuple[float, float, float] =
             hand_row = _floats(f[1], 3, "hand position") + _floats(f[2], 4, "hand rotation") + [0.0] * 6
             width = _floats(f[3], 1, "width")[0]
         elif len(f) == 5 and key_ok(f[0]):
-            pos, vel = _floats(f[1], 3, "position"), _floats(f[2], 3, "velocity")
-            rot, avel = _floats(f[3], 4, "rotation"), _floats(f[4], 3, "angular velocity")
             keys.append(f[0])
-            rows.append(pos + rot + vel + avel)
+            numbers += f[1:]
         else:
             raise CodecError(f"unreadable line {line[:40]!r}")
     if hand_row is None:
         raise CodecError("no _hand line")
-    w = from_wire_frame(np.array([hand_row, *rows]), origin)
-    hand, *poses = rows_to_poses(w)
-    objects = [ObjectUpdate(k, p, w[i, 7:10], w[i, 10:13]) for i, (k, p) in enumerate(zip(keys, poses), 1)]
-    return index, StationUpdate(hand_pose=hand, gripper_width=width, objects=objects, creates=creates, deletes=deletes)
+    app = _object_numbers(numbers, len(keys))
+    rows = app[:, [0, 1, 2, 6, 7, 8, 9, 3, 4, 5, 10, 11, 12]]  # the app's order -> position, quaternion, velocity, angular
+    w = from_wire_frame(np.vstack((hand_row, rows)), origin)
+    (hand,) = rows_to_poses(w[:1])
+    normalise_quaternions(w[1:])
+    return index, StationUpdate(hand_pose=hand, gripper_width=width, objects=ObjectRows(keys, w[1:]), creates=creates,
+                                deletes=deletes)
+
+
+def _object_numbers(fields: list[str], n: int) -> np.ndarray:
+    """(n, 13) numbers of n object lines (their four fields each, in `fields`), in the app's order."""
+    if not n:
+        return np.zeros((0, 13))
+    text = ",".join(fields)
+    try:
+        v = np.array(text.split(","), dtype=float)
+    except ValueError:
+        raise CodecError("an object line holds something that is not a number") from None
+    if v.size != 13 * n or [x.count(",") for x in fields] != [2, 2, 3, 2] * n:
+        raise CodecError("an object line must hold 3 + 3 + 4 + 3 numbers (position, velocity, rotation, angular)")
+    if not np.isfinite(v).all():
+        raise CodecError("an object line with a non-finite number")
+    return v.reshape(n, 13)
 
 
 # ---------------------------------------------------------------- headset -> station
@@ -193,9 +211,16 @@ def encode_headset_text(frame: AppFrame, origin: tuple[float, float, float] = DE
         grip = f"{frame.half_width:.5f}\t"
     else:
         grip = ""
-    inventory = "".join("\t" + k for k in frame.known_keys if key_ok(k))
-    unknown = "".join("\t" + k for k in frame.unknown_keys if key_ok(k))
-    return f"_inventory{inventory}\n_unknown{unknown}\n{_f5(u[0:3])}\t{_f5(u[3:7])}\n{grip}".encode("utf-8")
+    inventory = _INVENTORY.encoded(list(frame.known_keys), _tabbed)
+    unknown = _tabbed(frame.unknown_keys)
+    return b"_inventory" + inventory + b"\n_unknown" + unknown + f"\n{_f5(u[0:3])}\t{_f5(u[3:7])}\n{grip}".encode("utf-8")
+
+
+def _tabbed(keys: Iterable[str]) -> bytes:
+    return "".join("\t" + k for k in keys if key_ok(k)).encode("utf-8")
+
+
+_INVENTORY = KeyBlockCache()  # the app lists the same keys frame after frame (key_blocks.py)
 
 
 def decode_headset_text(data: bytes, origin: tuple[float, float, float] = DEFAULT_ORIGIN) -> AppFrame:

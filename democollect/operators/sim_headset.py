@@ -20,7 +20,7 @@ from __future__ import annotations
 import random
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -30,7 +30,7 @@ from democollect.geometry import Pose
 from democollect.link.endpoint import Address, HeadsetEndpoint
 from democollect.link.messages import Buttons, EpisodeState, EpisodeStatus, HeadsetFrame, StationUpdate
 from democollect.link.openvr_endpoint import OpenVRHeadsetEndpoint
-from democollect.link.scene_sync import HeadsetScene
+from democollect.link.scene_sync import HeadsetScene, SceneAges
 from democollect.operators import OperatorObservation, make_operator
 from democollect.recipes import Recipe
 
@@ -48,6 +48,8 @@ class HeadsetReport:
     presses: int = 0
     last_state: str = "none"
     stats: dict[str, Any] = field(default_factory=dict)
+    # how stale the scene is, sampled every `ages_every_s`: (monotonic ns, SceneAges)
+    ages: list[tuple[int, SceneAges]] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         """Summary figures (not the raw lists)."""
@@ -60,7 +62,33 @@ class HeadsetReport:
             "rtt_ms_p99": float(np.percentile(rtt, 99)) if rtt.size else None,
             "last_state": self.last_state,
             "link": self.stats,
+            "scene_age": _ages_dict(self.ages[-1][1]) if self.ages else None,
         }
+
+
+def _ages_dict(a: SceneAges) -> dict[str, Any]:
+    near = a.near_hand_ms
+    return {"objects": a.objects, "pose_age_ms_p50": a.p50_ms, "pose_age_ms_p99": a.p99_ms,
+            "pose_age_ms_max_near_hand": max(near) if near else None}
+
+
+class _ScenePoses(Mapping[str, Pose]):
+    """The headset scene's poses by key, read when asked (an operator looks at a few of thousands)."""
+
+    def __init__(self, scene: HeadsetScene) -> None:
+        self._objects = scene.objects
+
+    def __getitem__(self, key: str) -> Pose:
+        pose = self._objects[key].pose
+        if pose is None:
+            raise KeyError(key)
+        return pose
+
+    def __iter__(self) -> Iterator[str]:
+        return (k for k, o in self._objects.items() if o.row is not None)
+
+    def __len__(self) -> int:
+        return sum(1 for o in self._objects.values() if o.row is not None)
 
 
 class Terminal(Protocol):
@@ -91,10 +119,14 @@ class SimulatedHeadset:
         clock: Callable[[], float] = time.monotonic,
         protocol: str = "v1",
         terminal: Terminal | None = None,
+        time_ns: Callable[[], int] = time.time_ns,
+        ages_every_s: float | None = None,
     ) -> None:
         """`endpoint` replaces the UDP endpoint to `station` (e.g. an in-process link's headset
         side); `clock` is the time the headset lives in (monotonic seconds); `protocol` is
-        "v1" or "openvr" (then `terminal`, which may be set later, gives the episode state)."""
+        "v1" or "openvr" (then `terminal`, which may be set later, gives the episode state);
+        `time_ns` the clock of the station's send times (to date the scene's states);
+        `ages_every_s`: how often to note how stale the scene is (in the report's `ages`)."""
         if protocol not in ("v1", "openvr"):
             raise ValueError(f"a simulated headset speaks v1 or openvr, not {protocol!r}")
         self.recipe = recipe
@@ -112,6 +144,9 @@ class SimulatedHeadset:
                 endpoint = HeadsetEndpoint(station, host=host, port=port)
         self.endpoint = endpoint
         self._now = clock
+        self._time_ns = time_ns
+        self.ages_every_s = ages_every_s
+        self._next_ages = 0.0
         self.operator = make_operator(operator, recipe, seed)
         self.scene = HeadsetScene()
         self._rng = random.Random(seed)
@@ -185,6 +220,10 @@ class SimulatedHeadset:
     def _frame(self, now: float) -> bool:
         """Take the station's updates and send one frame; False once the station is done."""
         self._receive()
+        if self.ages_every_s and now >= self._next_ages and self._last is not None:
+            self._next_ages = now + self.ages_every_s
+            ages = self.scene.ages(self._time_ns(), hand=self._last.hand_pose.position)
+            self._report.ages.append((int(now * 1e9), ages))
         self._follow_episode()
         ep = self._episode()
         if ep is not None and ep.state == EpisodeState.DONE:
@@ -217,8 +256,9 @@ class SimulatedHeadset:
             return
         now_ns = int(self._now() * 1e9)
         rep = self._report
+        received_ns = self._time_ns()
         for u in updates:
-            self.scene.apply(u)
+            self.scene.apply(u, received_ns)
             rep.updates_received += 1
             sent = self._send_ns.pop(u.goal.seq, None)
             if sent is not None:
@@ -254,7 +294,7 @@ class SimulatedHeadset:
                 t=now - self._episode_t0,
                 ee_pose=last.hand_pose,
                 gripper_width=last.gripper_width,
-                objects={k: o.pose for k, o in self.scene.objects.items() if o.pose is not None},
+                objects=_ScenePoses(self.scene),
             )
             action = self.operator.act(obs)
             goal, width = action.goal, action.gripper_width

@@ -39,17 +39,20 @@ def openvr_options(recipe: Recipe) -> dict:
 @contextmanager
 def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT,
                  protocol: str = "auto", on_notice: Callable[[str], None] | None = None,
-                 objects: str = "truth") -> Iterator[StationCore]:
+                 objects: str = "truth", bandwidth_bits: float | None = None) -> Iterator[StationCore]:
     """A ready station core on the wall clock and a bound UDP link; closes everything on exit.
 
     `protocol`: what the headset speaks ("auto": told by its first datagram, "v1",
     "openvr"); `on_notice` hears which one once a headset is heard (link/station_link.py).
     `objects`: where a sim rig's objects come from ("truth" or "vision", rig.make_rig).
+    `bandwidth_bits`: a cap on what the station sends (default: the recipe's
+    `rates.scene_bandwidth_bits`, else none).
     The port is bound first: a port in use fails at once, before hardware is set up.
     """
     with ExitStack() as stack:
+        cap = bandwidth_bits if bandwidth_bits is not None else recipe.rates.scene_bandwidth_bits
         endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
-                               on_notice=on_notice)
+                               on_notice=on_notice, bandwidth_bits=cap)
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=seed, objects=objects)
         stack.callback(rig.close)
