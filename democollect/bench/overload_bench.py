@@ -20,6 +20,7 @@ from __future__ import annotations
 import multiprocessing as mp
 import threading
 import time
+from contextlib import nullcontext
 from dataclasses import dataclass
 from typing import Any
 
@@ -27,6 +28,7 @@ import numpy as np
 
 from democollect.bench.kinematic_scene import KinematicScene
 from democollect.bench.latency_bench import rate_figures, recipe_with_objects
+from democollect.core.realtime import realtime_priority
 from democollect.link.messages import EpisodeState, EpisodeStatus
 
 MILESTONES = (10, 30, 100, 240, 300, 1000, 3000, 10000)
@@ -35,8 +37,10 @@ AGES_EVERY_S = 0.25  # how often the headset notes its scene's ages
 IN_FLIGHT_S = 0.2  # goals sent this close to a window's end may still be on their way
 
 
-def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, protocol: str, stop: Any, out: Any) -> None:
-    """Child process body: a wandering simulated headset until `stop` is set; puts its report on `out`."""
+def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, protocol: str, stop: Any, out: Any,
+                    realtime: bool = False) -> None:
+    """Child process body: a wandering simulated headset until `stop` is set; puts its report on `out`.
+    `realtime`: its thread runs at real-time priority (a headset is a device of its own)."""
     from democollect.operators.sim_headset import SimulatedHeadset
     from democollect.recipes import recipe_from_yaml
 
@@ -44,7 +48,8 @@ def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, protoco
     headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz,
                                protocol=protocol, ages_every_s=AGES_EVERY_S)
     threading.Thread(target=lambda: (stop.wait(), headset.stop()), daemon=True).start()
-    report = headset.run()
+    with realtime_priority() if realtime else nullcontext():
+        report = headset.run()
     out.put({
         "send_times_ns": report.send_times_ns,
         "sent_seqs": report.sent_seqs,
@@ -101,8 +106,20 @@ def milestones_time_s(max_objects: int, spawn_rate: float, hold_s: float) -> flo
 
 
 def bench_overload(protocol: str = "v1", max_objects: int = 10_000, spawn_rate: float = 4.0, rate_hz: float = 90.0,
-                   bandwidth_bits: float | None = None, hold_s: float = 3.0, seed: int = 0) -> dict[str, Any]:
-    """Grow the scene to `max_objects` at `spawn_rate` blocks/s against a headset process; the figures per count."""
+                   bandwidth_bits: float | None = None, hold_s: float = 3.0, seed: int = 0,
+                   realtime: bool = False) -> dict[str, Any]:
+    """Grow the scene to `max_objects` at `spawn_rate` blocks/s against a headset process; the figures per count.
+
+    `realtime`: the station's loop and the headset run at real-time priority (core/realtime.py), so
+    that other work on the machine does not stall them."""
+    with realtime_priority() if realtime else nullcontext() as granted:
+        out = _bench_overload(protocol, max_objects, spawn_rate, rate_hz, bandwidth_bits, hold_s, seed, realtime)
+    out["realtime"] = granted
+    return out
+
+
+def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
+                    hold_s: float, seed: int, realtime: bool) -> dict[str, Any]:
     from democollect.session import open_station
 
     if protocol not in ("v1", "openvr"):
@@ -126,7 +143,7 @@ def bench_overload(protocol: str = "v1", max_objects: int = 10_000, spawn_rate: 
         station.begin_recording(applied)  # type: ignore[arg-type]
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))
         port = station.transport.address[1]
-        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, protocol, stop, results),
+        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, protocol, stop, results, realtime),
                            daemon=True)
         proc.start()
         report = None

@@ -127,6 +127,24 @@ class StationCore:
         """The objects as last tracked."""
         return list(self._objects)
 
+    def object_count(self) -> int:
+        """How many objects are tracked and visible now."""
+        objects = self._objects
+        if hasattr(objects, "rows"):  # an ObjectTable: every object in it is visible
+            return len(objects)
+        return sum(1 for o in objects if o.visible)
+
+    def scene_staleness(self) -> dict:
+        """How fresh the headset's scene is kept: the share of objects the last update refreshed and
+        the age of the objects' last sent states (ms: median, p99, oldest)."""
+        age = self.sync.staleness(self.clock.now())
+        last = self.sync.last
+        return {
+            "refreshed": last.sent / last.objects if last.objects else 1.0,
+            "age_ms_p50": age.p50_s * 1e3, "age_ms_p99": age.p99_s * 1e3, "age_ms_max": age.max_s * 1e3,
+            "creates_waiting": last.creates_waiting,
+        }
+
     def take_presses(self) -> dict[str, int]:
         """Button presses counted since the last call (from headset frames)."""
         presses, self._presses = self._presses, {}

@@ -215,11 +215,24 @@ def _put_keys(out: bytearray, keys: Iterable[str], what: str, cache: KeyBlockCac
 
 
 def _keys_block(keys: list[str], what: str) -> bytes:
-    out = bytearray()
-    _put_count(out, len(keys), what)
-    for k in keys:
-        _put_str(out, k, "key")
-    return bytes(out)
+    if len(keys) > 0xFFFF:
+        raise ValueError(f"{len(keys)} {what} in one message; the limit is 65535")
+    try:
+        return _U16.pack(len(keys)) + b"".join(map(_WIRE_KEYS.__getitem__, keys))
+    except KeyError:
+        for k in keys:
+            if k not in _WIRE_KEYS:
+                b = bytearray()
+                _put_str(b, k, "key")  # ValueError for a key too long
+                if len(_WIRE_KEYS) >= _WIRE_KEYS_MAX:
+                    _WIRE_KEYS.clear()
+                _WIRE_KEYS[k] = bytes(b)
+        return _U16.pack(len(keys)) + b"".join(map(_WIRE_KEYS.__getitem__, keys))
+
+
+# Each key as it travels (length byte + UTF-8), kept: a scene's keys go out update after update.
+_WIRE_KEYS: dict[str, bytes] = {}
+_WIRE_KEYS_MAX = 200_000
 
 
 # The headset's known keys, the same in frame after frame (key_blocks.py): one cache each way.

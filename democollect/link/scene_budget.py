@@ -10,9 +10,9 @@ from dataclasses import dataclass, replace
 
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 
-# v1: at most this many fragments a station update (docs/protocol.md, part 1, section 8: a
+# v1: at most this many fragments a station update (38,400 bytes; docs/protocol.md, part 1, section 8: a
 # headset needs up to 64), so no update outgrows a headset's reassembly or receive buffer.
-V1_MAX_FRAGMENTS = 64
+V1_MAX_FRAGMENTS = 32
 V1_FIXED_BYTES = 128  # the update's fixed part and counts, a generous bound
 
 

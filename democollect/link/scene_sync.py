@@ -21,7 +21,8 @@ a bandwidth cap). While the whole scene fits, every object goes in every update.
 does not, an update carries, after the deletes and the creates (nearest the hand first):
 objects whose state changed since they were last sent (quantised: 1 mm, 0.001 of a
 quaternion, 1 mm/s, 0.01 rad/s) or whose last send is `refresh_s` old - a quarter of the
-budget to those nearest the hand, the rest to the longest waiting, a wait counting four
+budget to those nearest the hand (where they are, or where the headset was last told they
+are), the rest to the longest waiting, a wait counting four
 times for a moving object - so near objects stay fresh and every other one comes round.
 """
 
@@ -182,7 +183,7 @@ class SceneSync:
         delta.deletes = deletes[:kept]
         # Creates, nearest the hand first; each takes its object's update along.
         order = np.arange(len(keys))
-        dist = np.linalg.norm(rows[:, 0:3] - hand[0:3], axis=1) if hand is not None and len(keys) else None
+        dist = self._hand_distance(rows, slots, hand) if hand is not None and len(keys) else None
         missing = np.flatnonzero(~has)
         if dist is not None and missing.size > 1:
             missing = missing[np.argsort(dist[missing], kind="stable")]
@@ -254,6 +255,15 @@ class SceneSync:
         score = np.minimum(wait, 1e9) * np.where(moving, MOVING_WEIGHT, 1.0)
         picked.append(_fit(eligible[_smallest(-score, left // per + 1)], cost, left))
         return np.concatenate(picked)
+
+    def _hand_distance(self, rows: np.ndarray, slots: np.ndarray, hand: np.ndarray) -> np.ndarray:
+        """Each object's distance from the hand: where it is, or where the headset was last told it
+        is, whichever is nearer - so an object that left the hand's side is not left showing there."""
+        d = rows[:, 0:3] - hand[0:3]
+        here = np.einsum("ij,ij->i", d, d)
+        told = self._sent_q[slots, 0:3] * QUANTUM[0:3] - hand[0:3]
+        there = np.where(np.isfinite(self._sent_at[slots]), np.einsum("ij,ij->i", told, told), np.inf)
+        return np.sqrt(np.minimum(here, there))
 
     def _slots(self, keys: list[str]) -> np.ndarray:
         """The state slots of `keys` (new keys get one); cached while the keys list is the same object."""

@@ -126,8 +126,19 @@ def _line(s: dict) -> str:
         f"{s.get('task')} episode {_episode_text(s)} [{s.get('state')}] {s.get('elapsed_s', 0):.1f} s, "
         f"loop {s.get('loop_hz', 0):.0f} Hz, link {s.get('link')}{' (paused)' if s.get('paused') else ''}"
         f"{' ' + str(s.get('protocol')) if s.get('protocol') else ''}, "
-        f"wall hits {s.get('wall_hits', 0)}, objects {s.get('objects', 0)}, kept {_kept_text(s)}"
+        f"wall hits {s.get('wall_hits', 0)}, objects {s.get('objects', 0)}{_scene_text(s)}, kept {_kept_text(s)}"
     )
+
+
+def _scene_text(s: dict) -> str:
+    """How stale the headset's scene is, once the scene outgrows an update (else nothing)."""
+    sc = s.get("scene")
+    if not sc or not s.get("objects") or (sc["refreshed"] >= 1.0 and not sc.get("creates_waiting")):
+        return ""
+    oldest = sc["age_ms_max"]
+    text = (f" (scene {100 * sc['refreshed']:.0f}% refreshed an update, pose age p99 {sc['age_ms_p99']:.0f} ms, "
+            f"oldest {'never sent' if oldest == float('inf') else f'{oldest:.0f} ms'}")
+    return text + (f", {sc['creates_waiting']} to create)" if sc.get("creates_waiting") else ")")
 
 
 def _panel(s: dict, interactive: bool, listening: list[str] = ()):
@@ -147,7 +158,7 @@ def _panel(s: dict, interactive: bool, listening: list[str] = ()):
     link += f"  protocol {s.get('protocol')}" if s.get("protocol") else ""
     t.add_row("link", escape(link))
     t.add_row("wall hits", str(s.get("wall_hits", 0)))
-    t.add_row("objects", str(s.get("objects", 0)))
+    t.add_row("objects", str(s.get("objects", 0)) + escape(_scene_text(s)))
     t.add_row("kept", escape(_kept_text(s)))
     if s.get("next"):
         t.add_row("next", escape(str(s["next"])))
