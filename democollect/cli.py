@@ -645,10 +645,12 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
 @click.option("--hold", "hold_s", default=3.0, show_default=True, type=click.FloatRange(min=1.0),
               help="seconds each measured count is held")
 @click.option("--realtime", is_flag=True, help="run the station's loop and the headset at real-time priority")
+@click.option("--record", "record_dir", default=None, type=click.Path(file_okay=False),
+              help="record the run (every object's state each control tick) into an MCAP file in this folder")
 @click.option("--json", "as_json", is_flag=True)
 @click.option("--plot", "plot_png", default=None, type=click.Path(dir_okay=False), help="write a PNG of rate and pose age")
 def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
-                       hold_s: float, realtime: bool, as_json: bool, plot_png: str | None) -> None:
+                       hold_s: float, realtime: bool, record_dir: str | None, as_json: bool, plot_png: str | None) -> None:
     """The paper's overload test: random moving blocks added until --max, through the real link."""
     from democollect.bench.overload_bench import bench_overload, milestones_time_s
 
@@ -656,7 +658,7 @@ def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_
         with _working("bench overload", milestones_time_s(max_objects, spawn_rate, hold_s), enabled=not as_json):
             result = bench_overload(protocol=protocol, max_objects=max_objects, spawn_rate=spawn_rate,
                                     rate_hz=rate_hz, bandwidth_bits=bandwidth_bits, hold_s=hold_s,
-                                    realtime=realtime)
+                                    realtime=realtime, record_dir=record_dir)
     except ValueError as err:  # a bad figure given on the command line
         raise DemocollectError(str(err)) from None
     if plot_png:

@@ -23,6 +23,7 @@ from democollect.episodes.channels import (
     ROBOT_COMMAND,
     ROBOT_STATE,
     SAFETY_DECISION,
+    object_state_entries,
 )
 from democollect.episodes.reader import Episode, NotRecordingError, UnfinishedRecordingError, read_episode
 from democollect.errors import DemocollectError
@@ -149,8 +150,9 @@ def episode_series(episode: Episode) -> EpisodeSeries:
     heights: dict[str, list[tuple[float, list[float]]]] = {}
     targets: dict[str, float] = {}
     for t, m in episode.topic(OBJECT_STATES):
-        entries = m.get("objects") if isinstance(m, dict) else None
-        if not isinstance(entries, list):
+        try:
+            entries = object_state_entries(m)
+        except (KeyError, TypeError, ValueError):
             continue
         seen = {}
         for e in entries:

@@ -11,6 +11,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from democollect.geometry import Pose
+from democollect.episodes.channels import pack_object_rows
 from democollect.link.messages import BUTTON_NAMES, FINGER_NAMES, HeadsetFrame, pose_to_dict
 from democollect.vision.base import ObjectState
 
@@ -76,7 +77,11 @@ def sim_snapshot(sim_step: int, data: bytes) -> dict[str, Any]:
 
 
 def object_states(states: list[ObjectState]) -> dict[str, Any]:
-    """/objects/state: every tracked object at one tracker update."""
+    """/objects/state: every tracked object at one tracker update (packed for an ObjectTable:
+    episodes.channels.pack_object_rows)."""
+    rows = getattr(states, "rows", None)
+    if rows is not None:
+        return pack_object_rows(states.keys, rows)  # type: ignore[attr-defined]
     return {
         "objects": [
             {

@@ -21,6 +21,7 @@ import multiprocessing as mp
 import threading
 import time
 from contextlib import nullcontext
+from pathlib import Path
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,6 +30,8 @@ import numpy as np
 from democollect.bench.kinematic_scene import KinematicScene
 from democollect.bench.latency_bench import rate_figures, recipe_with_objects
 from democollect.core.realtime import realtime_priority
+from democollect.episodes.mcap_tap import McapTap
+from democollect.episodes.recorder import Recorder
 from democollect.link.messages import EpisodeState, EpisodeStatus
 
 MILESTONES = (10, 30, 100, 240, 300, 1000, 3000, 10000)
@@ -59,26 +62,31 @@ def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, protoco
 
 
 class _AppliedGoals:
-    """A recording tap that records nothing but the seq of every goal the safety filter applied."""
+    """A recording tap that notes the seq of every goal the safety filter applied and counts the
+    control ticks, and hands every event on to `inner` (the recording's McapTap, if any)."""
 
-    def __init__(self) -> None:
+    def __init__(self, inner: Any = None) -> None:
         from democollect.core.station import APPLIED_OUTCOMES
 
         self._applied_outcomes = APPLIED_OUTCOMES
         self.seqs: set[int] = set()
+        self.ticks = 0
+        self.inner = inner
 
     def decision(self, decision: Any, t_ns: int) -> None:
         if decision.outcome in self._applied_outcomes:
             self.seqs.add(decision.seq)
+        if self.inner is not None:
+            self.inner.decision(decision, t_ns)
 
-    def started(self, *a: Any) -> None: ...
-    def goal(self, *a: Any) -> None: ...
-    def command(self, *a: Any) -> None: ...
-    def hand_command(self, *a: Any) -> None: ...
-    def tick(self, *a: Any) -> None: ...
-    def detections(self, *a: Any) -> None: ...
-    def link_event(self, *a: Any) -> None: ...
-    def episode_event(self, *a: Any) -> None: ...
+    def tick(self, *a: Any) -> None:
+        self.ticks += 1
+        if self.inner is not None:
+            self.inner.tick(*a)
+
+    def __getattr__(self, name: str) -> Any:  # started, goal, command, ...: the recording's, or nothing
+        inner = self.__dict__.get("inner")
+        return getattr(inner, name) if inner is not None else (lambda *a: None)
 
 
 @dataclass
@@ -107,19 +115,21 @@ def milestones_time_s(max_objects: int, spawn_rate: float, hold_s: float) -> flo
 
 def bench_overload(protocol: str = "v1", max_objects: int = 10_000, spawn_rate: float = 4.0, rate_hz: float = 90.0,
                    bandwidth_bits: float | None = None, hold_s: float = 3.0, seed: int = 0,
-                   realtime: bool = False) -> dict[str, Any]:
+                   realtime: bool = False, record_dir: str | Path | None = None) -> dict[str, Any]:
     """Grow the scene to `max_objects` at `spawn_rate` blocks/s against a headset process; the figures per count.
 
     `realtime`: the station's loop and the headset run at real-time priority (core/realtime.py), so
-    that other work on the machine does not stall them."""
+    that other work on the machine does not stall them. `record_dir`: record the run (a real
+    McapTap and Recorder, every object's /objects/state each control tick) into a file there."""
     with realtime_priority() if realtime else nullcontext() as granted:
-        out = _bench_overload(protocol, max_objects, spawn_rate, rate_hz, bandwidth_bits, hold_s, seed, realtime)
+        out = _bench_overload(protocol, max_objects, spawn_rate, rate_hz, bandwidth_bits, hold_s, seed, realtime,
+                              record_dir)
     out["realtime"] = granted
     return out
 
 
 def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
-                    hold_s: float, seed: int, realtime: bool) -> dict[str, Any]:
+                    hold_s: float, seed: int, realtime: bool, record_dir: str | Path | None) -> dict[str, Any]:
     from democollect.session import open_station
 
     if protocol not in ("v1", "openvr"):
@@ -139,7 +149,8 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         scene = KinematicScene(np.asarray(box.min) + 0.02, np.asarray(box.max) - 0.02, seed=seed)
         station.rig.tracker = scene
         station.sync.descriptors = scene.descriptors  # shared: every spawned block is described
-        applied = _AppliedGoals()
+        recorder = Recorder(Path(record_dir) / f"overload_{protocol}.mcap", {"task": recipe.name}) if record_dir else None
+        applied = _AppliedGoals(McapTap(recorder, recipe) if recorder is not None else None)
         station.begin_recording(applied)  # type: ignore[arg-type]
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))
         port = station.transport.address[1]
@@ -183,6 +194,8 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
                 if not proc.is_alive() and results.empty():
                     break
             proc.join(timeout=5.0)
+        station.end_recording()
+        recording = _recording_figures(recorder.close({"label": "bench"}), applied.ticks, windows) if recorder else None
         st = station.stats
         link = station.transport.stats
         update_times = np.asarray(st.update_times_ns, dtype=np.int64)
@@ -222,9 +235,30 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         "duration_s": time.monotonic() - t0,
         "counts": counts,
     }
+    if recording is not None:
+        out["recording"] = recording
+        errors += int(recording["dropped"] > 0 or recording["failed"])
+        out["errors"] = errors
     if bandwidth_bits:
         out["under_cap_at_every_count"] = all(c["bytes_per_s"] * 8 <= bandwidth_bits for c in counts)
     return out
+
+
+def _recording_figures(summary: Any, ticks: int, windows: list) -> dict[str, Any]:
+    """What the recording of the run kept: every control tick's /objects/state, or how many it lost."""
+    from democollect.episodes.channels import OBJECT_STATES
+
+    span_s = (summary.last_log_time_ns - summary.first_log_time_ns) / 1e9 if summary.first_log_time_ns else 0.0
+    return {
+        "path": str(summary.path),
+        "control_ticks": ticks,
+        "objects_state_written": summary.topics.get(OBJECT_STATES, 0),
+        "written": summary.written,
+        "dropped": summary.dropped,
+        "failed": summary.failed,
+        "bytes": summary.bytes,
+        "mb_per_s": summary.bytes / 1e6 / span_s if span_s else 0.0,
+    }
 
 
 def _count_figures(target: int, a: _Snapshot, b: _Snapshot, update_times: np.ndarray, send_times: np.ndarray,

@@ -182,3 +182,30 @@ def validate_message(topic: str, message: Any) -> None:
         e = errors[0]
         where = ".".join(str(p) for p in e.absolute_path) or "(message)"
         raise ValueError(f"{topic} ({name}): {where}: {e.message}" + (f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""))
+
+
+# /objects/state of a scene tracked as one array (vision.object_table.ObjectTable: thousands of
+# objects): `keys` and `packed`, the base64 of n x 13 little-endian float32 - position (3),
+# quaternion x, y, z, w (4), velocity (3), angular velocity (3) - every object visible. A list of
+# 10,000 objects as JSON numbers is about 1.3 MB a tick, more than a recorder writes at 90 Hz;
+# packed it is 0.7 MB (docs/recording.md).
+PACKED_FLOATS = 13
+
+
+def pack_object_rows(keys: list[str], rows: Any) -> dict[str, Any]:
+    """The packed /objects/state message of `keys` and their (n, 13) world rows."""
+    data = np.ascontiguousarray(rows, dtype="<f4").reshape(len(keys), PACKED_FLOATS)
+    return {"keys": list(keys), "packed": base64.b64encode(data.tobytes()).decode("ascii")}
+
+
+def object_state_entries(message: Any) -> list[dict[str, Any]]:
+    """The entries of an /objects/state message, either form, as the list form has them
+    ({key, pose, velocity, angular_velocity, visible}); KeyError / TypeError / ValueError if malformed."""
+    if "packed" not in message:
+        return list(message["objects"])
+    keys = message["keys"]
+    rows = np.frombuffer(base64.b64decode(message["packed"], validate=True), dtype="<f4").astype(float)
+    rows = rows.reshape(len(keys), PACKED_FLOATS).tolist()
+    return [{"key": k, "pose": {"position": r[0:3], "orientation": r[3:7]}, "velocity": r[7:10],
+             "angular_velocity": r[10:13], "visible": True} for k, r in zip(keys, rows)]
+

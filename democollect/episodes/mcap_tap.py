@@ -22,6 +22,7 @@ from democollect.streams import RecordSink
 from democollect.vision import camera_model
 from democollect.vision.base import CameraSource, ObjectState
 
+FOXGLOVE_MAX_OBJECTS = 500  # /tf and /scene show at most this many objects (/objects/state holds every one)
 FOXGLOVE_HZ = 30.0  # /tf and /scene for viewing; the full-rate data is in /robot/state and /objects/state
 LINK_STATS_INTERVAL_S = 1.0
 
@@ -38,6 +39,7 @@ class McapTap:
         self._next_foxglove = 0.0
         self._last_stats = 0.0
         self._known_keys: set[str] = set()
+        self._table_keys: list[str] | None = None  # the key list of the last ObjectTable seen
         self._scene_deletes: list[str] = []
 
     # --- RecordingTap ---------------------------------------------------------------------
@@ -98,7 +100,11 @@ class McapTap:
     # --- internals ------------------------------------------------------------------------
 
     def _lifecycle_changes(self, objects: list[ObjectState], t_ns: int) -> None:
-        keys = {s.key for s in objects if s.visible}
+        table_keys = getattr(objects, "keys", None)  # an ObjectTable: every object visible
+        if table_keys is not None and table_keys is self._table_keys:
+            return  # the same key list as at the last tick: nothing came or went
+        self._table_keys = table_keys
+        keys = set(table_keys) if table_keys is not None else {s.key for s in objects if s.visible}
         for key in sorted(keys - self._known_keys):
             d = self._descriptors.get(key, ObjectDescriptor())
             self.sink.log(ch.OBJECT_LIFECYCLE, streams.object_lifecycle("create", key, d.type, d.size, d.color, d.name), t_ns)
@@ -112,6 +118,8 @@ class McapTap:
             return
         self._next_foxglove = max(self._next_foxglove + 1.0 / FOXGLOVE_HZ, now - 1.0 / FOXGLOVE_HZ)
         cams = {name: camera_model.camera_pose(spec) for name, spec in self._camera_specs.items()}
+        if len(objects) > FOXGLOVE_MAX_OBJECTS:  # a scene of thousands: the viewer gets the first ones
+            objects = objects[:FOXGLOVE_MAX_OBJECTS]
         self.sink.log(ch.TF, fox.frame_transforms(t_ns, robot.ee_pose, objects, cams), t_ns)
         shown = []
         for s in objects:

@@ -25,6 +25,7 @@ from democollect.episodes.channels import (
     ROBOT_COMMAND,
     ROBOT_STATE,
     camera_image_topic,
+    object_state_entries,
 )
 from democollect.episodes.foxglove import image_data
 from democollect.episodes.reader import Episode
@@ -233,7 +234,7 @@ def _all_numbers(row: list[Any]) -> bool:
 
 def _objects_row(m: Any) -> dict[str, tuple[list[float], bool]]:
     out = {}
-    for o in m["objects"]:
+    for o in object_state_entries(m):
         out[str(o["key"])] = (_pose(o["pose"]), bool(o["visible"]))
     return out
 

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from democollect import __version__
-from democollect.episodes.channels import OBJECT_STATES, ROBOT_STATE
+from democollect.episodes.channels import OBJECT_STATES, ROBOT_STATE, object_state_entries
 from democollect.episodes.reader import Episode
 from democollect.errors import DemocollectError
 from democollect.recipes import Recipe
@@ -92,8 +92,11 @@ def first_poses(episode: Episode, recipe: Recipe) -> tuple[dict[str, list[float]
     targets: dict[str, list[float]] = {}
     objects: dict[str, list[float]] = {}
     for _t, msg in sorted(episode.topic(OBJECT_STATES), key=lambda r: r[0]):
-        entries = msg.get("objects") if isinstance(msg, dict) else None
-        for e in entries if isinstance(entries, list) else ():
+        try:
+            entries = object_state_entries(msg)
+        except (KeyError, TypeError, ValueError):
+            entries = []
+        for e in entries:
             if not isinstance(e, dict) or not isinstance(e.get("key"), str) or e.get("visible", True) is not True:
                 continue
             row = _pose_row(e.get("pose"))

@@ -36,7 +36,7 @@ import binascii
 import numpy as np
 
 from democollect.core.station import MAX_TICK_S  # the station's cap on robot time per control tick
-from democollect.episodes.channels import OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, SIM_SNAPSHOT
+from democollect.episodes.channels import OBJECT_STATES, ROBOT_COMMAND, ROBOT_STATE, SIM_SNAPSHOT, object_state_entries
 from democollect.episodes.reader import NotRecordingError, UnfinishedRecordingError, read_episode
 from democollect.geometry import Pose
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
@@ -137,8 +137,8 @@ def _parse_objects(msgs: list, keys: set[str], dropped: Counter
     last_t: dict[str, int] = {}
     for t, m in msgs:
         try:
-            entries = list(m["objects"])
-        except (KeyError, TypeError):
+            entries = object_state_entries(m)
+        except (KeyError, TypeError, ValueError):
             dropped[OBJECT_STATES] += 1
             continue
         for e in entries:
