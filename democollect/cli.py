@@ -350,12 +350,15 @@ def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protoco
     if not host or not port.isdigit():
         raise click.BadParameter("expected HOST:PORT", param_hint="--station")
     headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed,
-                               protocol=protocol)
+                               protocol=protocol, ages_every_s=1.0)
     report = headset.run(duration_s=duration)
     if as_json:
         _echo_json(report.to_dict())
     else:
-        _table("headset", [(k, v) for k, v in report.to_dict().items() if not isinstance(v, (list, dict))])
+        out = report.to_dict()
+        rows = [(k, v) for k, v in out.items() if not isinstance(v, (list, dict))]
+        rows += [(f"scene {k}", v) for k, v in (out.get("scene_age") or {}).items()]  # how stale its scene was
+        _table("headset", rows)
 
 
 # --- files ---------------------------------------------------------------------------------

@@ -149,7 +149,8 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         scene = KinematicScene(np.asarray(box.min) + 0.02, np.asarray(box.max) - 0.02, seed=seed)
         station.rig.tracker = scene
         station.sync.descriptors = scene.descriptors  # shared: every spawned block is described
-        recorder = Recorder(Path(record_dir) / f"overload_{protocol}.mcap", {"task": recipe.name}) if record_dir else None
+        recorder = Recorder(Path(record_dir) / time.strftime(f"overload_{protocol}_{max_objects}_%Y%m%d_%H%M%S.mcap"),
+                            {"task": recipe.name}) if record_dir else None
         applied = _AppliedGoals(McapTap(recorder, recipe) if recorder is not None else None)
         station.begin_recording(applied)  # type: ignore[arg-type]
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))

@@ -193,9 +193,10 @@ PACKED_FLOATS = 13
 
 
 def pack_object_rows(keys: list[str], rows: Any) -> dict[str, Any]:
-    """The packed /objects/state message of `keys` and their (n, 13) world rows."""
+    """The packed /objects/state message of `keys` and their (n, 13) world rows. `packed` is
+    bytes here: the recorder's writer thread turns it into base64 (`encode_message`), off the loop."""
     data = np.ascontiguousarray(rows, dtype="<f4").reshape(len(keys), PACKED_FLOATS)
-    return {"keys": list(keys), "packed": base64.b64encode(data.tobytes()).decode("ascii")}
+    return {"keys": keys, "packed": data.tobytes()}
 
 
 def object_state_entries(message: Any) -> list[dict[str, Any]]:
