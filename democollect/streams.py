@@ -11,8 +11,8 @@ from typing import Any, Protocol
 import numpy as np
 
 from democollect.geometry import Pose
-from democollect.episodes.channels import pack_object_rows
 from democollect.link.messages import BUTTON_NAMES, FINGER_NAMES, HeadsetFrame, pose_to_dict
+from democollect.link.object_rows import ROW_FLOATS
 from democollect.vision.base import ObjectState
 
 
@@ -76,9 +76,19 @@ def sim_snapshot(sim_step: int, data: bytes) -> dict[str, Any]:
     return {"sim_step": int(sim_step), "format": data.split(b"\n", 1)[0].decode("ascii", "replace"), "data": data}
 
 
+def pack_object_rows(keys: list[str], rows: np.ndarray) -> dict[str, Any]:
+    """The packed /objects/state of a scene tracked as one array: `keys` and `packed`, the (n, 13)
+    world rows - position (3), quaternion x, y, z, w (4), velocity (3), angular velocity (3) -
+    as little-endian float32, every object visible. A list of 10,000 objects as JSON numbers is
+    about 1.3 MB a tick; packed it is 0.75 MB. `packed` is bytes here: the recorder's writer
+    thread turns it into base64 (episodes.channels.encode_message), off the loop."""
+    data = np.ascontiguousarray(rows, dtype="<f4").reshape(len(keys), ROW_FLOATS)
+    return {"keys": keys, "packed": data.tobytes()}
+
+
 def object_states(states: list[ObjectState]) -> dict[str, Any]:
     """/objects/state: every tracked object at one tracker update (packed for an ObjectTable:
-    episodes.channels.pack_object_rows)."""
+    pack_object_rows)."""
     rows = getattr(states, "rows", None)
     if rows is not None:
         return pack_object_rows(states.keys, rows)  # type: ignore[attr-defined]

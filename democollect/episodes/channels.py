@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 import orjson
 
+from democollect.link.object_rows import ROW_FLOATS
 from democollect.resources import schemas_dir
 
 SCHEMA_DIR = schemas_dir() / "mcap"
@@ -184,19 +185,8 @@ def validate_message(topic: str, message: Any) -> None:
         raise ValueError(f"{topic} ({name}): {where}: {e.message}" + (f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""))
 
 
-# /objects/state of a scene tracked as one array (vision.object_table.ObjectTable: thousands of
-# objects): `keys` and `packed`, the base64 of n x 13 little-endian float32 - position (3),
-# quaternion x, y, z, w (4), velocity (3), angular velocity (3) - every object visible. A list of
-# 10,000 objects as JSON numbers is about 1.3 MB a tick, more than a recorder writes at 90 Hz;
-# packed it is 0.7 MB (docs/recording.md).
-PACKED_FLOATS = 13
-
-
-def pack_object_rows(keys: list[str], rows: Any) -> dict[str, Any]:
-    """The packed /objects/state message of `keys` and their (n, 13) world rows. `packed` is
-    bytes here: the recorder's writer thread turns it into base64 (`encode_message`), off the loop."""
-    data = np.ascontiguousarray(rows, dtype="<f4").reshape(len(keys), PACKED_FLOATS)
-    return {"keys": keys, "packed": data.tobytes()}
+# /objects/state of a scene tracked as one array (thousands of objects) is packed: `keys`
+# and `packed`, n rows of ROW_FLOATS little-endian float32 in base64 (streams.object_states).
 
 
 def object_state_entries(message: Any) -> list[dict[str, Any]]:
@@ -206,7 +196,7 @@ def object_state_entries(message: Any) -> list[dict[str, Any]]:
         return list(message["objects"])
     keys = message["keys"]
     rows = np.frombuffer(base64.b64decode(message["packed"], validate=True), dtype="<f4").astype(float)
-    rows = rows.reshape(len(keys), PACKED_FLOATS).tolist()
+    rows = rows.reshape(len(keys), ROW_FLOATS).tolist()
     return [{"key": k, "pose": {"position": r[0:3], "orientation": r[3:7]}, "velocity": r[7:10],
              "angular_velocity": r[10:13], "visible": True} for k, r in zip(keys, rows)]
 

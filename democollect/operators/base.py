@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -16,7 +17,7 @@ class OperatorObservation:
     ee_pose: Pose  # current hand pose as seen by the operator
     gripper_width: float
     # every object AND target the operator can see, by key (targets are shown to the headset as objects too)
-    objects: dict[str, Pose] = field(default_factory=dict)
+    objects: Mapping[str, Pose] = field(default_factory=dict)
 
 
 @dataclass
