@@ -182,7 +182,6 @@ class SceneSync:
             kept += 1
         delta.deletes = deletes[:kept]
         # Creates, nearest the hand first; each takes its object's update along.
-        order = np.arange(len(keys))
         dist = self._hand_distance(rows, slots, hand) if hand is not None and len(keys) else None
         missing = np.flatnonzero(~has)
         if dist is not None and missing.size > 1:
