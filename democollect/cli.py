@@ -390,12 +390,15 @@ def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protoco
         except PairingError as err:
             raise click.BadParameter(str(err), param_hint="--pairing-code") from None
     headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed,
-                               protocol=protocol, pairing=pairing)
+                               protocol=protocol, pairing=pairing, ages_every_s=1.0)
     report = headset.run(duration_s=duration)
     if as_json:
         _echo_json(report.to_dict())
     else:
-        _table("headset", [(k, v) for k, v in report.to_dict().items() if not isinstance(v, (list, dict))])
+        out = report.to_dict()
+        rows = [(k, v) for k, v in out.items() if not isinstance(v, (list, dict))]
+        rows += [(f"scene {k}", v) for k, v in (out.get("scene_age") or {}).items()]  # how stale its scene was
+        _table("headset", rows)
 
 
 # --- files ---------------------------------------------------------------------------------
@@ -679,6 +682,56 @@ def bench_pairing_cmd(datagrams: int, as_json: bool) -> None:
     from democollect.bench.pairing_bench import bench_pairing
 
     _bench_out("bench pairing", bench_pairing(datagrams=datagrams), as_json)
+
+
+@bench.command("overload")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="what the simulated headset speaks")
+@click.option("--max", "max_objects", default=10_000, show_default=True, type=click.IntRange(min=1),
+              help="stop at this many objects")
+@click.option("--spawn-rate", default=4.0, show_default=True, type=click.FloatRange(min=0, min_open=True),
+              help="blocks added a second (the paper: 4)")
+@click.option("--rate", "rate_hz", default=90.0, show_default=True, type=click.FloatRange(min=0, min_open=True),
+              help="the headset's frame rate (Hz)")
+@click.option("--bandwidth", "bandwidth_bits", default=None, type=click.FloatRange(min=100_000),
+              help="cap on what the station sends (bits/s; default: none)")
+@click.option("--hold", "hold_s", default=3.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="seconds each measured count is held")
+@click.option("--realtime", is_flag=True, help="run the station's loop and the headset at real-time priority")
+@click.option("--record", "record_dir", default=None, type=click.Path(file_okay=False),
+              help="record the run (every object's state each control tick) into an MCAP file in this folder")
+@click.option("--json", "as_json", is_flag=True)
+@click.option("--plot", "plot_png", default=None, type=click.Path(dir_okay=False), help="write a PNG of rate and pose age")
+def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
+                       hold_s: float, realtime: bool, record_dir: str | None, as_json: bool, plot_png: str | None) -> None:
+    """The paper's overload test: random moving blocks added until --max, through the real link."""
+    from democollect.bench.overload_bench import bench_overload, milestones_time_s
+
+    try:
+        with _working("bench overload", milestones_time_s(max_objects, spawn_rate, hold_s), enabled=not as_json):
+            result = bench_overload(protocol=protocol, max_objects=max_objects, spawn_rate=spawn_rate,
+                                    rate_hz=rate_hz, bandwidth_bits=bandwidth_bits, hold_s=hold_s,
+                                    realtime=realtime, record_dir=record_dir)
+    except ValueError as err:  # a bad figure given on the command line
+        raise DemocollectError(str(err)) from None
+    if plot_png:
+        from democollect.bench.overload_plot import plot_overload
+
+        plot_overload(result, plot_png)
+    if as_json:
+        _echo_json(result)
+    else:
+        _bench_out("bench overload", result, False)
+        _table("per object count", [
+            (str(c["objects"]), f"rate {c['rate_hz_mean']:.1f} Hz (1% low {c['rate_hz_p1_low']:.1f}, headset "
+                           f"{c['headset_rate_hz_p1_low']:.1f}), refreshed {100 * c['refreshed_share']:.0f}%, "
+                           f"{c['bytes_per_s'] * 8 / 1e6:.1f} Mbit/s, pose age p99 {_ms(c['pose_age_ms_p99'])} "
+                           f"(near hand {_ms(c['pose_age_ms_p99_near_hand'])})")
+            for c in result["counts"]])
+
+
+def _ms(v: float | None) -> str:
+    return "-" if v is None else f"{v:.0f} ms"
 
 
 @bench.command("record")
