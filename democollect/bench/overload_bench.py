@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from democollect.bench.kinematic_scene import KinematicScene
-from democollect.bench.latency_bench import rate_figures, recipe_with_objects
+from democollect.bench.latency_bench import pairing_code, rate_figures, recipe_with_objects
 from democollect.core.realtime import realtime_priority
 from democollect.episodes.mcap_tap import McapTap
 from democollect.episodes.recorder import Recorder
@@ -41,15 +41,16 @@ IN_FLIGHT_S = 0.2  # goals sent this close to a window's end may still be on the
 
 
 def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, protocol: str, stop: Any, out: Any,
-                    realtime: bool = False) -> None:
+                    realtime: bool = False, code: str | None = None) -> None:
     """Child process body: a wandering simulated headset until `stop` is set; puts its report on `out`.
-    `realtime`: its thread runs at real-time priority (a headset is a device of its own)."""
+    `realtime`: its thread runs at real-time priority (a headset is a device of its own); `code`:
+    the station's pairing code (v1)."""
     from democollect.operators.sim_headset import SimulatedHeadset
     from democollect.recipes import recipe_from_yaml
 
     recipe = recipe_from_yaml(recipe_yaml, "<bench>")
     headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz,
-                               protocol=protocol, ages_every_s=AGES_EVERY_S)
+                               protocol=protocol, ages_every_s=AGES_EVERY_S, pairing=code)
     threading.Thread(target=lambda: (stop.wait(), headset.stop()), daemon=True).start()
     with realtime_priority() if realtime else nullcontext():
         report = headset.run()
@@ -155,7 +156,8 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         station.begin_recording(applied)  # type: ignore[arg-type]
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))
         port = station.transport.address[1]
-        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, protocol, stop, results, realtime),
+        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, protocol, stop, results, realtime,
+                                                          pairing_code(station)),
                            daemon=True)
         proc.start()
         report = None
