@@ -70,6 +70,26 @@ def _check_color(c: list[float]) -> list[float]:
     return c
 
 
+TAG_FACES = ("+z", "-z", "+x", "-x", "+y", "-y")  # the faces of a block a tag can be centred on
+
+
+class FaceTagSpec(_Strict):
+    """A further AprilTag of an object, centred on one face of its box (docs/vision.md, "Several tags")."""
+
+    id: Annotated[int, Field(ge=0)]
+    face: Literal["+z", "-z", "+x", "-x", "+y", "-y"] = Field(
+        description="the face (outward normal in the object frame); side tags are printed upright along +z")
+    size: Positive | None = Field(default=None, description="edge of the black square (m); default 3/4 of the face")
+
+
+def face_extent(size: Sequence[float], face: str) -> tuple[float, float]:
+    """(width, height) of a box face as its tag is printed: along the tag's x (printed right) and y (printed up)."""
+    axis = "xyz".index(face[1])
+    if axis == 2:
+        return float(size[0]), float(size[1])
+    return float(size[1 - axis]), float(size[2])  # +-x faces: y wide; +-y faces: x wide; both z high
+
+
 class ObjectSpec(_Strict):
     """A tracked object of the task (an AprilTag-marked block)."""
 
@@ -84,6 +104,8 @@ class ObjectSpec(_Strict):
     tag_size: Positive | None = Field(
         default=None, description="edge of the tag's black square on the top face (m); default 3/4 of the face"
     )
+    tags: list[FaceTagSpec] = Field(
+        default=[], description="further tags, one per other face (apriltag_id is the one on the top face, +z)")
     pose: PoseSpec
     randomize: Randomization = Randomization()
 
@@ -101,7 +123,19 @@ class ObjectSpec(_Strict):
         face = min(self.size[0], self.size[1])
         if self.tag_size is not None and self.tag_size > face:
             raise ValueError(f"tag_size {self.tag_size} m is larger than the top face ({face} m)")
+        faces = ["+z"] + [t.face for t in self.tags]
+        if len(set(faces)) != len(faces):
+            raise ValueError(f"tags: one tag per face (the top face +z carries apriltag_id), got faces {faces}")
+        for i, t in enumerate(self.tags):
+            edge = min(face_extent(self.size, t.face))
+            if t.size is not None and t.size > edge:
+                raise ValueError(f"tags.{i}: size {t.size} m is larger than face {t.face} ({edge} m)")
         return self
+
+    @property
+    def tag_ids(self) -> list[int]:
+        """Every tag id of the object: apriltag_id first, then those of `tags`."""
+        return [self.apriltag_id, *(t.id for t in self.tags)]
 
     @property
     def display_name(self) -> str:
@@ -255,6 +289,12 @@ class CameraSpec(_Strict):
     look_at: Vec3
     up: Vec3 = [0.0, 0.0, 1.0]
     record: bool = Field(default=True, description="record its frames; false: a camera for tag detection only")
+    mount: Literal["world", "ee"] = Field(
+        default="world", description="world: a static camera; ee: a wrist camera, position / look_at / up in the "
+        "end-effector frame (it moves with the hand)")
+    detect: bool | None = Field(
+        default=None, description="search its frames for tags; null: when it sees every object's tag at the "
+        "recipe poses (static cameras only; a wrist camera's view moves, so it detects with detect: true)")
 
     @model_validator(mode="before")
     @classmethod
@@ -406,9 +446,9 @@ class Recipe(_Strict):
         dupes = {k for k in keys if keys.count(k) > 1}
         if dupes:
             raise ValueError(f"duplicate object/target keys: {sorted(dupes)}")
-        tags = [o.apriltag_id for o in self.objects]
+        tags = [i for o in self.objects for i in o.tag_ids]
         if len(set(tags)) != len(tags):
-            raise ValueError("apriltag_id must be unique per object")
+            raise ValueError(f"tag ids (apriltag_id and tags) must be unique across the objects: {sorted(tags)}")
         objs = {o.key for o in self.objects}
         targets = {t.key for t in self.targets}
         for i, cond in enumerate(self.success):

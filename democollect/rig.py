@@ -118,12 +118,21 @@ def _make_hardware_rig(recipe: Recipe, backend: RobotBackend, with_cameras: bool
         return Rig(recipe=recipe, backend=backend, tracker=_NoObjects(), close_hooks=[backend.close])
     from democollect.vision.hardware import HardwareVision
 
-    vision = HardwareVision(recipe, record, detect)  # connects the cameras (CameraError when one cannot)
+    history = None
+    if any(c.mount == "ee" for c in detect):
+        from democollect.vision.pose_history import PoseHistory
+
+        history = PoseHistory()  # where the hand was: the wrist camera's frames are placed with it
+    vision = HardwareVision(recipe, record, detect, links=history)  # connects the cameras (CameraError when one cannot)
     tracker: ObjectTracker = _NoObjects()
     if detect:
         from democollect.vision.tracker import TagTracker
 
         tracker = TagTracker([o.key for o in recipe.objects], source=vision)
+        if history is not None:
+            from democollect.vision.pose_history import EePoseSampler
+
+            tracker = EePoseSampler(tracker, backend.arm, history)  # the loop samples the arm each tick
     return Rig(recipe=recipe, backend=backend, tracker=tracker, cameras=vision if record else None,
                detections=(lambda: vision.recent_detections) if detect else None,
                close_hooks=[vision.close, backend.close])

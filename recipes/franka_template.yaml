@@ -52,21 +52,36 @@ targets:
     pose: {position: [0.55, -0.15, 0.001]}
 success:
   - {type: near, object: block, target: target, tolerance: 0.04}
-# A static RealSense looking at the table (pyrealsense2 needed; docs/vision.md): its frames
-# are recorded and, as it reads the objects' tags (>= 12 px wide at their poses), the tag
-# tracker runs on them (`--objects vision`, the default then). Place it with
-# `democollect calibrate` (position / look_at in the Franka base frame). A USB webcam:
-# `kind: opencv` with `device: 0` (and its calibrated `camera_matrix`, `dist_coeffs`).
+# A static and a wrist RealSense, as on the reference rig (pyrealsense2 needed; docs/vision.md):
+# their frames are recorded and the tag tracker runs on both (`--objects vision`, the default
+# then): the static one because it reads the objects' tags (>= 12 px wide at their poses), the
+# wrist one because of `detect: true`; their detections are fused. Place the static one with
+# `democollect calibrate` (position / look_at in the Franka base frame); the wrist one's
+# position / look_at are in the end-effector frame (FrankaPy's tool frame: z out of the hand,
+# fingers opening along y). With two RealSenses set each one's serial (`rs-enumerate-devices`).
+# A USB webcam: `kind: opencv` with `device: 0` (and its calibrated `camera_matrix`, `dist_coeffs`).
 cameras:
   - name: static
     kind: realsense
-    serial_number: null       # the only RealSense plugged in; set it when there are several
+    serial_number: null       # null: the only RealSense plugged in
     width: 640
     height: 480
     fov_deg: 42               # the D435 colour stream's; detection uses the device's own intrinsics
     fps: 30
     position: [1.0, 0.0, 0.6]
     look_at: [0.5, 0.0, 0.0]
+  - name: wrist
+    kind: realsense
+    serial_number: null
+    mount: ee                 # rides on the hand: its pose follows the end effector every frame
+    detect: true
+    width: 640
+    height: 480
+    fov_deg: 58               # a D405's colour stream
+    fps: 30
+    position: [0.07, 0.0, -0.11]   # beside the hand, behind the fingertips
+    look_at: [0.0, 0.0, 0.15]      # past the fingertips
+    up: [1.0, 0.0, 0.0]
 rates:
   headset_hz: 90
   control_hz: 60

@@ -12,6 +12,7 @@ from democollect.sim.bullet import BulletClient
 from democollect.sim.camera import intrinsics, render
 from democollect.vision.calibrate import CalibrationError, TagBoard, board_pose
 from democollect.vision.camera_model import camera_pose
+from democollect.vision.tag_map import FaceTag
 from democollect.vision.tags import TagDetector
 
 BOARD = TagBoard(cols=3, rows=2, tag_size=0.045, pitch=0.07, first_id=10)
@@ -25,10 +26,11 @@ def _render_board(eye, look_at):
         tag_id = BOARD.first_id + i
         centre = BOARD_IN_WORLD.transform_points(BOARD.tag_centre(tag_id)[None])[0] - [0, 0, 0.0005]
         size = [face, face, 0.001]
-        vis = tag_blocks.tagged_visual(c, tag_id, size, 0.75, [1, 1, 1, 1])
+        tags = [FaceTag("+z", tag_id, BOARD.tag_size)]
+        vis = tag_blocks.tagged_visual(c, tags, size, [1, 1, 1, 1])
         body = c.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=vis,
                                  basePosition=centre.tolist())
-        tag_blocks.add_tag_texture(c, body, tag_id, size, 0.75, [1, 1, 1, 1])
+        tag_blocks.add_tag_texture(c, body, tags, size, [1, 1, 1, 1])
     spec = CameraSpec(name="cal", width=640, height=480, fov_deg=60, position=eye, look_at=look_at)
     image = render(c, spec)
     c.disconnect()

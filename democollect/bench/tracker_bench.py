@@ -21,7 +21,7 @@ from democollect.sim import tag_blocks
 from democollect.sim.bullet import BulletClient
 from democollect.sim.camera import intrinsics, render
 from democollect.vision.camera_model import camera_pose
-from democollect.vision.tag_map import tag_fraction, tag_map
+from democollect.vision.tag_map import face_tags, tag_map
 from democollect.vision.tags import TagDetector, estimate_tag_pose, tag_object_points
 
 RESOLUTIONS = ((320, 240), (640, 480))
@@ -36,9 +36,9 @@ def _scene(recipe: Recipe) -> tuple[BulletClient, dict[str, int]]:
     c = BulletClient()
     bodies = {}
     for o in recipe.objects:
-        vis = tag_blocks.tagged_visual(c, o.apriltag_id, list(o.size), tag_fraction(o), o.color)
+        vis = tag_blocks.tagged_visual(c, face_tags(o), list(o.size), o.color)
         body = c.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=vis)
-        tag_blocks.add_tag_texture(c, body, o.apriltag_id, list(o.size), tag_fraction(o), o.color)
+        tag_blocks.add_tag_texture(c, body, face_tags(o), list(o.size), o.color)
         bodies[o.key] = body
     return c, bodies
 

@@ -111,7 +111,8 @@ class McapTap:
         if now < self._next_foxglove:
             return
         self._next_foxglove = max(self._next_foxglove + 1.0 / FOXGLOVE_HZ, now - 1.0 / FOXGLOVE_HZ)
-        cams = {name: camera_model.camera_pose(spec) for name, spec in self._camera_specs.items()}
+        # a wrist camera (mount: ee) follows the hand
+        cams = {name: camera_model.camera_in_world(spec, robot.ee_pose) for name, spec in self._camera_specs.items()}
         self.sink.log(ch.TF, fox.frame_transforms(t_ns, robot.ee_pose, objects, cams), t_ns)
         shown = []
         for s in objects:

@@ -8,8 +8,11 @@ image. At most one snapshot is in flight; a snapshot offered while the child is 
 skipped (the frame rate drops, the loop does not). Frames carry the time of the snapshot
 they show, so they line up with the recorded robot state.
 
-With `detect` the child also finds the AprilTags in its renders and sends back object
-detections instead of images: that is the sim's vision object source (sim/vision_tracker.py).
+The child reads its replica through `SimCamera`s (the `Camera` protocol of the OpenCV and
+RealSense cameras) and treats their frames as the hardware's camera threads treat theirs:
+JPEG for the recording, or, with `detect`, `frame_detections` for the tag tracker, sending
+back object detections instead of images (the sim's vision object source,
+sim/vision_tracker.py).
 """
 
 from __future__ import annotations
@@ -59,19 +62,20 @@ def _sigint_ignored() -> Iterator[None]:
 def _render_worker(recipe_yaml: str, conn, detect: bool = False) -> None:  # noqa: ANN001 - a multiprocessing Connection
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # (also when started from a thread)
     from democollect.recipes import recipe_from_yaml
-    from democollect.sim.camera import intrinsics
+    from democollect.sim.sim_camera import SimCamera
     from democollect.sim.workcell import Workcell
-    from democollect.vision.camera_model import camera_pose, encode_jpeg
-    from democollect.vision.detections import detect_objects
+    from democollect.vision.camera_model import encode_jpeg
+    from democollect.vision.detections import frame_detections
     from democollect.vision.tag_map import tag_map
     from democollect.vision.tags import TagDetector
 
     recipe = recipe_from_yaml(recipe_yaml, "<renderer>")
     cell = Workcell(recipe, seed=0)
-    specs = {s.name: s for s in recipe.cameras}
+    scene_t_ns = [0]  # the time of the snapshot posed: what the frames are stamped with
+    cameras = {s.name: SimCamera(s, cell, clock_ns=lambda: scene_t_ns[0]) for s in recipe.cameras if s.record or detect}
     tags, detector = tag_map(recipe), TagDetector()
-    views = {name: (intrinsics(spec), camera_pose(spec)) for name, spec in specs.items()}
-    cell.render(next(iter(specs.values())))  # warm the renderer's caches before saying ready
+    for cam in cameras.values():
+        cam.connect()  # one render each: warms the renderer's caches before saying ready
     conn.send("ready")
     while True:
         try:
@@ -85,14 +89,12 @@ def _render_worker(recipe_yaml: str, conn, detect: bool = False) -> None:  # noq
         cell.robot.gripper.reset(snap.gripper_width)
         for key, pose in snap.poses.items():
             cell.set_object_pose(key, Pose.from_list(pose))
-        if detect:  # the tags' object poses, not the images
-            out = []
-            for name in names:
-                k, cam = views[name]
-                out.extend(detect_objects(cell.render(specs[name]), name, t_ns / 1e9, k, cam, tags, detector))
-            conn.send(out)
+        scene_t_ns[0] = t_ns
+        frames = [cameras[name].read() for name in names]
+        if detect:  # the tags' object poses, not the images; a wrist camera is placed by the replica's hand
+            conn.send([d for f in frames for d in frame_detections(f, tags, detector, links=cell)])
         else:
-            conn.send([(name, t_ns, encode_jpeg(cell.render(specs[name]))) for name in names])
+            conn.send([(f.camera, f.t_ns, encode_jpeg(f.image)) for f in frames])
     cell.close()
 
 

@@ -21,7 +21,8 @@ from democollect.sim import camera as _camera
 from democollect.sim import tag_blocks
 from democollect.sim.bullet import BulletClient
 from democollect.tasks import Task
-from democollect.vision.tag_map import tag_fraction
+from democollect.vision import camera_model
+from democollect.vision.tag_map import face_tags
 
 GRAVITY = 9.81
 TABLE_EXTENT = ((-0.3, 1.1), (-0.6, 0.6))  # m, x and y range of the table top
@@ -67,7 +68,7 @@ class Workcell:
         else:
             self.robot.reload()  # the same backend object: callers may hold on to it
         self._object_ids = {
-            o.key: self._add_block(o.size, o.color, o.mass, o.friction, tag=(o.apriltag_id, tag_fraction(o)))
+            o.key: self._add_block(o.size, o.color, o.mass, o.friction, tags=face_tags(o))
             for o in self.recipe.objects
         }
         self._target_ids = {t.key: self._add_block(t.size, t.color) for t in self.recipe.targets}
@@ -93,17 +94,17 @@ class Workcell:
             basePosition=[0.0, 0.0, top - 0.8],
         )
 
-    def _add_block(self, size, color, mass: float = 0.0, friction: float | None = None, tag=None) -> int:
+    def _add_block(self, size, color, mass: float = 0.0, friction: float | None = None, tags=None) -> int:
         """A box body; without friction it is a visual-only marker (a target).
 
-        `tag` = (AprilTag id, tag edge / face edge): the block is a mesh printed with its tag.
+        `tags` (vision.tag_map.FaceTag list): the block is a mesh printed with its tags.
         """
         c = self.client
         half = [s / 2 for s in size]
-        if tag is None:
+        if tags is None:
             visual = c.createVisualShape(c.GEOM_BOX, halfExtents=half, rgbaColor=list(color))
         else:
-            visual = tag_blocks.tagged_visual(c, tag[0], list(size), tag[1], color)
+            visual = tag_blocks.tagged_visual(c, tags, list(size), color)
         if friction is None:
             return c.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=visual)
         body = c.createMultiBody(
@@ -112,8 +113,8 @@ class Workcell:
             baseVisualShapeIndex=visual,
             useMaximalCoordinates=True,  # a plain rigid body: much cheaper than a floating-base multibody
         )
-        if tag is not None:
-            tag_blocks.add_tag_texture(c, body, tag[0], list(size), tag[1], color)
+        if tags is not None:
+            tag_blocks.add_tag_texture(c, body, tags, list(size), color)
         # A block left alone sleeps (no contact solving) until something touches it.
         c.changeDynamics(
             body, -1, lateralFriction=friction, spinningFriction=0.002, rollingFriction=0.0, restitution=0.0,
@@ -217,19 +218,30 @@ class Workcell:
         """One readable line per success condition (for reports)."""
         return self.task.success_details(self.poses())
 
+    def link_pose(self, link: str, t_ns: int | None = None) -> Pose:
+        """World pose of a robot link cameras mount on: "ee", the end effector (now; `t_ns` is not needed)."""
+        if link != "ee":
+            raise KeyError(f"no robot link {link!r} to mount a camera on (cameras mount on 'ee')")
+        return self.robot.arm.get_pose()
+
+    def camera_in_world(self, camera: CameraSpec) -> Pose:
+        """World pose of a recipe camera's optical frame now (a wrist camera follows the end effector)."""
+        return camera_model.camera_in_world(camera, self.link_pose("ee") if camera.mount == "ee" else None)
+
     def render(self, camera: CameraSpec, show_targets: bool = False) -> np.ndarray:
-        """HxWx3 uint8 RGB image from a recipe camera.
+        """HxWx3 uint8 RGB image from a recipe camera (a wrist camera from where the hand is now).
 
         Targets exist only in the headset, so by default a camera does not see them, as a
         real camera would not. They are visual-only bodies: moving them aside for the
         render changes nothing in the physics.
         """
+        pose = self.camera_in_world(camera) if camera.mount != "world" else None
         if show_targets or not self._target_ids:
-            return _camera.render(self.client, camera)
+            return _camera.render(self.client, camera, pose)
         for i, body in enumerate(self._target_ids.values()):
             self._place(body, Pose([0.0, 0.0, -100.0 - i]))
         try:
-            return _camera.render(self.client, camera)
+            return _camera.render(self.client, camera, pose)
         finally:
             for key, body in self._target_ids.items():
                 self._place(body, self._targets[key])

@@ -20,7 +20,8 @@ def intrinsics(spec: CameraSpec) -> np.ndarray:
 
 
 def camera_pose(spec: CameraSpec) -> Pose:
-    """World pose of the camera's optical frame (z forward, x right, y down: OpenCV's, and Foxglove's)."""
+    """Pose of the camera's optical frame (z forward, x right, y down: OpenCV's, and Foxglove's) in the frame
+    it is mounted in: the world for a static camera, the end effector for a wrist camera (`mount: ee`)."""
     eye = np.asarray(spec.position, dtype=float)
     forward = np.asarray(spec.look_at, dtype=float) - eye
     if np.linalg.norm(forward) < 1e-9:
@@ -32,6 +33,15 @@ def camera_pose(spec: CameraSpec) -> Pose:
     right /= np.linalg.norm(right)
     down = np.cross(forward, right)
     return Pose(eye, matrix_to_quat(np.column_stack([right, down, forward])))
+
+
+def camera_in_world(spec: CameraSpec, ee_pose: Pose | None = None) -> Pose:
+    """World pose of the camera's optical frame; a wrist camera needs the end effector's pose `ee_pose`."""
+    if spec.mount == "world":
+        return camera_pose(spec)
+    if ee_pose is None:
+        raise ValueError(f"camera {spec.name!r} is mounted on the end effector: its world pose needs the ee pose")
+    return ee_pose.compose(camera_pose(spec))
 
 
 def encode_jpeg(rgb: np.ndarray, quality: int = 85) -> bytes:

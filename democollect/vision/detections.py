@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from democollect.geometry import Pose
+from democollect.vision.cameras.base import Frame, LinkPoses, frame_camera_pose
 from democollect.vision.tag_map import TagEntry
 from democollect.vision.tags import TagDetector, estimate_tag_pose
 
@@ -23,6 +24,12 @@ class ObjectDetection:
     corners: np.ndarray  # 4x2 pixels, aruco order, OpenCV pixel centres
     reprojection_error_px: float
     distance_m: float  # camera to tag
+
+    @property
+    def image_area_px(self) -> float:
+        """Area (px^2) of the tag's image: its size, distance and obliqueness in one figure."""
+        x, y = self.corners[:, 0], self.corners[:, 1]
+        return float(abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) / 2.0)
 
     def to_record(self) -> dict:
         """A JSON-ready dict of the detection (for the recording)."""
@@ -44,6 +51,7 @@ class DetectionCounts:
 
     unknown_tags: int = 0
     unsolved: int = 0
+    unplaced: int = 0  # frames of a wrist camera whose link pose was not known (not searched)
 
 
 def detect_objects(
@@ -78,3 +86,16 @@ def detect_objects(
             )
         )
     return out
+
+
+def frame_detections(frame: Frame, tags: dict[int, TagEntry], detector: TagDetector,
+                     links: LinkPoses | None = None, counts: DetectionCounts | None = None) -> list[ObjectDetection]:
+    """The object poses the tags in a camera `Frame` give (any camera kind: sim, OpenCV, RealSense), with the
+    frame's own intrinsics, distortion and mount; a wrist camera's frame is placed by `links`."""
+    camera_in_world = frame_camera_pose(frame, links)
+    if camera_in_world is None:
+        if counts is not None:
+            counts.unplaced += 1
+        return []
+    return detect_objects(frame.image, frame.camera, frame.t_ns / 1e9, frame.camera_matrix, camera_in_world,
+                          tags, detector, frame.dist_coeffs, counts)

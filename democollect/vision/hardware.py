@@ -2,7 +2,10 @@
 
 Each recipe camera of kind `opencv` or `realsense` gets a thread that reads its frames
 (the blocking `Camera.read`), finds the tags in each one when the camera is a detection
-camera (vision/tag_view.py), and JPEG-encodes a frame when the recording asked for one.
+camera (vision/tag_view.py; `frame_detections`, as the sim's render process does with its
+SimCameras' frames), and JPEG-encodes a frame when the recording asked for one. A wrist
+camera's frames are placed with the end effector's pose at their capture time
+(vision/pose_history.py).
 The loop only drains what the threads produced: `HardwareVision` is the rig's
 `CameraSource` (recorded frames) and the `TagTracker`'s `DetectionSource`.
 """
@@ -16,17 +19,18 @@ from dataclasses import dataclass, field
 from democollect.recipes import CameraSpec, OpenCVCameraSpec, RealSenseCameraSpec, Recipe
 from democollect.vision.base import CameraFrame
 from democollect.vision.camera_model import camera_pose, encode_jpeg, intrinsics
-from democollect.vision.cameras.base import Camera, CameraError, Frame, Mount
+from democollect.vision.cameras.base import Camera, CameraError, Frame, LinkPoses, Mount
 from democollect.vision.cameras.opencv_camera import OpenCVCamera, OpenCVCameraConfig
 from democollect.vision.cameras.realsense_camera import RealSenseCamera, RealSenseCameraConfig
-from democollect.vision.detections import DetectionCounts, ObjectDetection, detect_objects
+from democollect.vision.detections import DetectionCounts, ObjectDetection, frame_detections
 from democollect.vision.tag_map import tag_map
 from democollect.vision.tags import TagDetector
 
 
 def make_camera(spec: CameraSpec) -> Camera:
     """The Camera a recipe camera of kind opencv or realsense describes (not yet connected)."""
-    mount = Mount(camera_pose(spec))  # recipe cameras are static: position / look_at in the world
+    # position / look_at in the world, or (a wrist camera) in the end effector's frame
+    mount = Mount(camera_pose(spec), "ee" if spec.mount == "ee" else None)
     if isinstance(spec, OpenCVCameraSpec):
         # The recipe's intrinsics (calibrated, or the nominal ones it records) are the ones detection uses.
         return OpenCVCamera(OpenCVCameraConfig(
@@ -52,14 +56,17 @@ class CameraStats:
 class HardwareVision:
     """Threads over a recipe's real cameras: a CameraSource for the recording, a DetectionSource for the tracker."""
 
-    def __init__(self, recipe: Recipe, record: list[CameraSpec], detect: list[CameraSpec]) -> None:
-        """`record`: the cameras whose frames the recording captures; `detect`: those searched for tags.
-        Connects every camera now (CameraError when one cannot be opened)."""
+    def __init__(self, recipe: Recipe, record: list[CameraSpec], detect: list[CameraSpec],
+                 links: LinkPoses | None = None) -> None:
+        """`record`: the cameras whose frames the recording captures; `detect`: those searched for tags;
+        `links`: where the end effector was (a wrist camera's frames are placed with it). Connects every
+        camera now (CameraError when one cannot be opened)."""
         self.specs: dict[str, CameraSpec] = {s.name: s for s in record}
         wanted = {s.name: s for s in [*record, *detect]}
         self._detect = {s.name for s in detect}
         self._fps = {name: s.fps for name, s in wanted.items()}
         self._tags = tag_map(recipe)
+        self._links = links
         self._lock = threading.Lock()
         self._requested: set[str] = set()  # cameras the recording asked a frame of
         self._frames: list[CameraFrame] = []
@@ -108,8 +115,7 @@ class HardwareVision:
         log_ns = time.time_ns() - (time.monotonic_ns() - frame.t_ns)  # capture time on the recording's clock
         found = []
         if detecting:
-            found = detect_objects(frame.image, name, frame.t_ns / 1e9, frame.camera_matrix, frame.mount.pose,
-                                   self._tags, detector, frame.dist_coeffs, stats.counts)
+            found = frame_detections(frame, self._tags, detector, self._links, stats.counts)
             stats.detections += len(found)
         with self._lock:
             self._detections.extend(found)

@@ -5,9 +5,10 @@
   misread tag never creates an object in the headset.
 - It leaves after `leave_after_s` unseen. Until then it keeps its key and its last pose
   (at rest): the gripper hiding the block it carries is not a delete and a create.
-- Detections of one object from several cameras at about the same instant are fused:
-  a weighted mean (weights fall with reprojection error and distance) after dropping
-  estimates far from the others.
+- Detections of one object at about the same instant (several cameras, several tags of
+  the object) are fused: a weighted mean (weights grow with the tag's image area and fall
+  with distance and reprojection error) after dropping estimates far from the consensus.
+  An object with tags on several faces stays tracked while any one of them is seen.
 - Velocity and angular velocity are least-squares slopes of the positions and rotation
   vectors over the last `window_s` seconds of fused poses.
 
@@ -56,18 +57,30 @@ def average_quat(quats: list[np.ndarray], weights: list[float]) -> np.ndarray:
     return normalize_quat(acc)
 
 
+def view_weight(d: ObjectDetection) -> float:
+    """How much one estimate counts in a fusion: its inverse depth variance, up to a constant.
+
+    A tag's depth error from a pixel of corner noise grows as distance^2 / (its edge in pixels),
+    so the weight is the tag's image area (size, distance and obliqueness: a tag seen at a
+    grazing angle is a thin sliver) over distance^2, lowered further by the reprojection error."""
+    return max(d.image_area_px, 1.0) / ((d.distance_m + 0.05) ** 2 * (d.reprojection_error_px + 0.2))
+
+
 def fuse(detections: list[ObjectDetection], outlier_m: float) -> Pose:
-    """One pose from several estimates of the same object at the same instant."""
+    """One pose from several estimates of the same object at the same instant (several cameras, several tags).
+
+    The estimate with the most weight within `outlier_m` of it anchors the fusion; those farther from it
+    (an IPPE flip, a misread) are dropped, the rest averaged by `view_weight`."""
     if len(detections) == 1:
         return detections[0].pose
+    weights = [view_weight(d) for d in detections]
     pos = np.array([d.pose.position for d in detections])
-    median = np.median(pos, axis=0)
-    keep = [d for d, p in zip(detections, pos) if np.linalg.norm(p - median) <= outlier_m] or detections
-    # the pose error of a tag grows with its distance and its reprojection error
-    weights = [1.0 / ((d.distance_m + 0.05) ** 2 * (d.reprojection_error_px + 0.2)) for d in keep]
-    total = sum(weights)
-    position = sum(w * d.pose.position for w, d in zip(weights, keep)) / total
-    return Pose(position, average_quat([d.pose.orientation for d in keep], weights))
+    near = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2) <= outlier_m
+    anchor = int(np.argmax(near.astype(float) @ np.asarray(weights)))
+    keep = [i for i in range(len(detections)) if near[anchor, i]]
+    total = sum(weights[i] for i in keep)
+    position = sum(weights[i] * pos[i] for i in keep) / total
+    return Pose(position, average_quat([detections[i].pose.orientation for i in keep], [weights[i] for i in keep]))
 
 
 @dataclass

@@ -41,6 +41,22 @@ class Frame:
     mount: Mount
 
 
+class LinkPoses(Protocol):
+    """Where the robot's links were: a wrist camera's frames are placed with it."""
+
+    def link_pose(self, link: str, t_ns: int) -> Pose | None:
+        """World pose of `link` at time `t_ns` (station clock), None when not known."""
+
+
+def frame_camera_pose(frame: Frame, links: LinkPoses | None) -> Pose | None:
+    """World pose of the camera when `frame` was captured: its static mount, or its mount on a robot link
+    composed with that link's pose at the capture time (None when the link's pose is not known)."""
+    if frame.mount.link is None:
+        return frame.mount.pose
+    link = links.link_pose(frame.mount.link, frame.t_ns) if links is not None else None
+    return None if link is None else link.compose(frame.mount.pose)
+
+
 class Camera(Protocol):
     """A connected camera: `read` blocks for the next frame, `async_read` returns the newest one."""
 
