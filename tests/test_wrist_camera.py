@@ -219,3 +219,35 @@ def test_pose_history_interpolates_and_refuses_what_it_cannot_know():
 def test_a_bad_mount_is_refused():
     with pytest.raises(RecipeError, match="mount"):
         parse_recipe({**_recipe().model_dump(exclude={"source"}), "cameras": [dict(WRIST, mount="elbow")]})
+
+
+def test_the_recorded_tf_follows_the_hand():
+    from democollect.core.tap import RobotSample
+    from democollect.episodes import channels as ch
+    from democollect.episodes.mcap_tap import McapTap
+
+    recipe = _recipe()
+    spec = recipe.cameras[0]
+
+    class Cameras:  # the recording asks for frames; none arrive (this test looks at /tf only)
+        specs = {spec.name: spec}
+
+        def capture(self, t_ns, names):
+            return True
+
+        def frames(self):
+            return []
+
+    logged = []
+
+    class Sink:
+        def log(self, topic, message, log_time_ns, publish_time_ns=None):
+            logged.append((topic, message))
+
+    tap = McapTap(Sink(), recipe, Cameras())
+    ee = Pose([0.5, 0.1, 0.3], [1.0, 0.0, 0.0, 0.0])
+    tap.tick(0.0, 1, RobotSample(ee, 0.08, np.zeros(7), np.zeros(7)), [], {})
+    tf = next(m for topic, m in logged if topic == ch.TF)
+    cam = next(t for t in tf["transforms"] if t["child_frame_id"].endswith("wrist"))
+    expected = ee.compose(camera_pose(spec)).position
+    assert np.allclose([cam["translation"][k] for k in "xyz"], expected)
