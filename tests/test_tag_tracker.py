@@ -146,3 +146,18 @@ def test_quat_log_takes_the_short_way():
 def test_bad_settings_are_refused():
     with pytest.raises(ValueError):
         TagTracker(["a"], enter_after=0)
+
+
+def test_a_head_on_detection_takes_the_pose_nearer_the_track():
+    """Of a head-on tag's two poses (IPPE's), the one nearer the track's orientation is used, whichever fits
+    the corners better; a detection without an alternative is used as it is."""
+    from dataclasses import replace
+
+    tr = TagTracker(["a"], enter_after=1)
+    feed(tr, [det("a", 0.0, [0.5, 0, 0.02], yaw=0.1)], 0.0)
+    right = Pose([0.5, 0, 0.02], quat_from_euler(0.0, 0.0, 0.12))
+    tilted = Pose([0.51, 0, 0.02], quat_from_euler(0.5, 0.0, 0.12))  # the wrong tilt fits a little better
+    out = feed(tr, [replace(det("a", 0.1, [0, 0, 0]), pose=tilted, alternative=right)], 0.1)
+    assert out["a"].pose.distance(right) < 1e-9 and tr.counts.flipped == 1
+    out = feed(tr, [replace(det("a", 0.2, [0, 0, 0]), pose=right, alternative=tilted)], 0.2)
+    assert out["a"].pose.distance(right) < 1e-9 and tr.counts.flipped == 1  # already the nearer one

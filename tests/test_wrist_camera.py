@@ -133,6 +133,33 @@ def test_the_sim_tracker_follows_the_blocks_from_a_moving_hand(cell):
         vt.close()
 
 
+def test_a_head_on_wrist_tag_takes_the_pose_the_static_camera_agrees_with(cell):
+    """Straight above the blocks a tag's two IPPE poses fit about equally (here block_2's better-fitting one
+    is tilted tens of degrees); fused with a static camera's view, the right one is taken."""
+    from democollect.recipes import SimCameraSpec
+    from democollect.vision.tracker import TagTracker, fuse
+
+    head_on = SimCameraSpec(**{**WRIST, "name": "head_on", "position": [0.06, 0.0, -0.10], "look_at": [0.0, 0.0, 0.25]})
+    static = next(c for c in load_recipe("stack_blocks").cameras if c.name == "tags")
+    _move_hand(cell, [0.50, 0.12, 0.30])
+    truth = cell.object_poses()["block_2"]
+    tags, detector = tag_map(cell.recipe), TagDetector()
+    dets = []
+    for spec in (head_on, static):
+        cam = SimCamera(spec, cell, clock_ns=lambda: 0)
+        cam.connect()
+        dets += [d for d in frame_detections(cam.read(), tags, detector, links=cell) if d.key == "block_2"]
+        cam.disconnect()
+    wrist = next(d for d in dets if d.camera == "head_on")
+    assert wrist.alternative is not None and np.degrees(wrist.pose.angle_to(truth)) > 20.0  # the ambiguity is real
+    tracker = TagTracker(["block_2"], enter_after=1)
+    tracker.observe(dets)
+    fused = {s.key: s for s in tracker.update(0.0)}["block_2"].pose
+    assert tracker.counts.flipped == 1
+    assert np.degrees(fused.angle_to(truth)) < 3.0 and fused.distance(truth) < 0.004
+    assert np.degrees(fuse(dets, 0.03).angle_to(truth)) > np.degrees(fused.angle_to(truth))  # unresolved: worse
+
+
 # --- hardware -------------------------------------------------------------------------------
 
 

@@ -24,6 +24,7 @@ class ObjectDetection:
     corners: np.ndarray  # 4x2 pixels, aruco order, OpenCV pixel centres
     reprojection_error_px: float
     distance_m: float  # camera to tag
+    alternative: Pose | None = None  # the object's pose from IPPE's other solution, when it fits too (a head-on tag)
 
     @property
     def image_area_px(self) -> float:
@@ -79,10 +80,11 @@ def detect_objects(
                 counts.unsolved += 1
             continue
         tag_world = camera_in_world.compose(tp.pose)
+        alternative = None if tp.alternative is None else entry.object_pose(camera_in_world.compose(tp.alternative))
         out.append(
             ObjectDetection(
                 camera, t_s, det.tag_id, entry.key, entry.object_pose(tag_world), det.corners,
-                tp.reprojection_error_px, float(np.linalg.norm(tp.pose.position)),
+                tp.reprojection_error_px, float(np.linalg.norm(tp.pose.position)), alternative,
             )
         )
     return out

@@ -23,6 +23,10 @@ from democollect.geometry import Pose, matrix_to_quat
 
 FAMILY = "tag36h11"
 APRILTAG_CORNER_OFFSET_PX = 0.5
+# IPPE's second solution counts as a possible pose when it reprojects this close (RMS px): on
+# rendered 640x480 views of 3 cm tags the wrong tilt reprojected within 0.2-0.5 px, and seen
+# head-on it was now and then the better of the two (docs/vision.md, "Tags seen head-on")
+AMBIGUOUS_PX = 1.0
 DETECTOR_NAME = "opencv-aruco-36h11 (apriltag corner refinement)"
 
 
@@ -42,6 +46,9 @@ class TagPose:
     corners: np.ndarray
     pose: Pose  # tag frame in the camera frame
     reprojection_error_px: float  # RMS over the four corners
+    # IPPE's other solution when it too explains the corners (within AMBIGUOUS_PX): a tag seen
+    # nearly head-on has two poses, tilted either way, that fit about equally well
+    alternative: Pose | None = None
 
 
 def tag_object_points(size: float) -> np.ndarray:
@@ -94,14 +101,25 @@ class TagDetector:
 def estimate_tag_pose(
     detection: TagDetection, size: float, camera_matrix: np.ndarray, dist_coeffs: np.ndarray | None = None
 ) -> TagPose | None:
-    """The tag's pose in the camera frame (None when solvePnP fails)."""
+    """The tag's pose in the camera frame (None when solvePnP fails): IPPE's better solution, and its other
+    one as `alternative` when that reprojects within AMBIGUOUS_PX too."""
     obj = tag_object_points(size)
     dist = np.zeros(5) if dist_coeffs is None else np.asarray(dist_coeffs, dtype=float)
     img = detection.corners.reshape(4, 1, 2).astype(np.float64)
-    ok, rvec, tvec = cv2.solvePnP(obj, img, camera_matrix, dist, flags=cv2.SOLVEPNP_IPPE_SQUARE)
-    if not ok:
+    try:
+        n, rvecs, tvecs, _ = cv2.solvePnPGeneric(obj, img, camera_matrix, dist, flags=cv2.SOLVEPNP_IPPE_SQUARE)
+    except cv2.error:
         return None
-    projected, _ = cv2.projectPoints(obj, rvec, tvec, camera_matrix, dist)
-    err = float(np.sqrt(np.mean(np.sum((projected.reshape(4, 2) - detection.corners) ** 2, axis=1))))
-    rot, _ = cv2.Rodrigues(rvec)
-    return TagPose(detection.tag_id, detection.corners, Pose(tvec.ravel(), matrix_to_quat(rot)), err)
+    if not n:
+        return None
+    solutions = []
+    for rvec, tvec in zip(rvecs, tvecs):
+        projected, _ = cv2.projectPoints(obj, rvec, tvec, camera_matrix, dist)
+        # RMS over the four corners of the pixel distance (OpenCV's own figure is per coordinate)
+        err = float(np.sqrt(np.mean(np.sum((projected.reshape(4, 2) - detection.corners) ** 2, axis=1))))
+        rot, _ = cv2.Rodrigues(rvec)
+        solutions.append((err, Pose(tvec.ravel(), matrix_to_quat(rot))))
+    solutions.sort(key=lambda s: s[0])
+    (err, pose), rest = solutions[0], solutions[1:]
+    alternative = rest[0][1] if rest and rest[0][0] <= AMBIGUOUS_PX else None
+    return TagPose(detection.tag_id, detection.corners, pose, err, alternative)

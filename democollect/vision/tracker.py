@@ -9,6 +9,9 @@
   the object) are fused: a weighted mean (weights grow with the tag's image area and fall
   with distance and reprojection error) after dropping estimates far from the consensus.
   An object with tags on several faces stays tracked while any one of them is seen.
+- A small or head-on tag has two poses (IPPE's two solutions, tilted either way) that fit
+  its corners about equally; of the two, the one the other detections of the moment and
+  the track's last pose agree with is taken.
 - Velocity and angular velocity are least-squares slopes of the positions and rotation
   vectors over the last `window_s` seconds of fused poses.
 
@@ -19,7 +22,7 @@ delivered and returns the objects present.
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Iterable, Protocol
 
 import numpy as np
@@ -83,6 +86,36 @@ def fuse(detections: list[ObjectDetection], outlier_m: float) -> Pose:
     return Pose(position, average_quat([detections[i].pose.orientation for i in keep], [weights[i] for i in keep]))
 
 
+AGREE_RAD = np.radians(15.0)  # two orientation estimates this close are taken to agree
+
+
+def resolve_ambiguity(detections: list[ObjectDetection], prior: Pose | None) -> list[ObjectDetection]:
+    """Choose, for each detection with two poses (IPPE's: a small or head-on tag fits both tilts), the one
+    nearer in orientation to the consensus: the candidate pose that the most weight agrees with (each
+    detection by `view_weight`, the track's last pose `prior` as one more vote); a tie goes to the
+    better-fitting poses. Without a second opinion each keeps its better-fitting pose."""
+    if all(d.alternative is None for d in detections) or (len(detections) == 1 and prior is None):
+        return detections
+    weights = [view_weight(d) for d in detections]
+    options = [[d.pose] if d.alternative is None else [d.pose, d.alternative] for d in detections]
+    voters = list(zip(options, weights))
+    if prior is not None:
+        voters.append(([prior], float(np.mean(weights))))
+    best, best_score = None, -1.0
+    for opts in options:
+        for rank, cand in enumerate(opts):
+            score = sum(w for o, w in voters if min(c.angle_to(cand) for c in o) <= AGREE_RAD)
+            score -= 1e-9 * rank * score  # a tie: the better-fitting pose
+            if score > best_score:
+                best, best_score = cand, score
+    out = []
+    for d in detections:
+        if d.alternative is not None and d.alternative.angle_to(best) < d.pose.angle_to(best):
+            d = replace(d, pose=d.alternative, alternative=d.pose)
+        out.append(d)
+    return out
+
+
 @dataclass
 class Track:
     """What the tracker knows of one object."""
@@ -104,6 +137,7 @@ class TrackerCounts:
     enters: int = 0
     leaves: int = 0
     rejected_enters: int = 0  # candidate runs broken by an inconsistent detection
+    flipped: int = 0  # head-on detections whose other IPPE pose was taken (nearer the reference)
 
 
 class TagTracker:
@@ -183,7 +217,10 @@ class TagTracker:
         if t <= track.last_seen_s:
             self.counts.stale += len(group)
             return
-        pose = fuse(group, self.consistency_m)
+        prior = track.pose if track.pose is not None and t - track.last_seen_s <= self.leave_after_s else None
+        resolved = resolve_ambiguity(group, prior)
+        self.counts.flipped += sum(a is not b for a, b in zip(group, resolved))
+        pose = fuse(resolved, self.consistency_m)
         if not track.confirmed:
             consistent = (
                 track.pose is not None
