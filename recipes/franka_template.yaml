@@ -80,7 +80,7 @@ cameras:
     fov_deg: 58               # a D405's colour stream
     fps: 30
     position: [0.07, 0.0, -0.11]   # beside the hand, behind the fingertips
-    look_at: [0.0, 0.0, 0.15]      # past the fingertips
+    look_at: [-0.10, 0.0, 0.15]    # past the fingertips, tilted ~33 deg: tags seen head-on are ambiguous
     up: [1.0, 0.0, 0.0]
 rates:
   headset_hz: 90
