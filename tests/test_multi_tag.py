@@ -161,3 +161,29 @@ def test_fusion_weights_the_tag_seen_larger():
     # two estimates that disagree: the better one is kept, not their mean
     fused = fuse([_det([0.50, 0, 0], square), _det([0.56, 0, 0], sliver)], 0.03)
     assert np.allclose(fused.position, [0.50, 0, 0])
+
+
+def test_the_sim_tracker_follows_a_block_by_its_side_tag():
+    """Through the detector process: a camera level with the blocks sees no top tag, only block_1's +x one."""
+    from democollect.sim.vision_tracker import SimVisionTracker
+
+    data = _recipe().model_dump(exclude={"source"})
+    data["cameras"] = [{"name": "level", "kind": "sim", "width": 640, "height": 480, "fov_deg": 60, "fps": 10,
+                        "position": [0.78, 0.12, 0.025], "look_at": [0.5, 0.12, 0.02], "detect": True}]
+    recipe = parse_recipe(data)
+    cell = Workcell(recipe, seed=0)
+    vt = SimVisionTracker(cell, recipe, lockstep=True, enter_after=2, leave_after_s=0.5)
+    try:
+        truth = Pose([0.50, 0.12, 0.02], quat_from_euler(0.0, 0.0, 0.25))
+        cell.set_object_pose("block_1", truth)
+        t, states, ids = 0.0, {}, set()
+        while t < 0.6:
+            states = {s.key: s for s in vt.update(t)}
+            ids |= {d.tag_id for d in vt.recent_detections if d.key == "block_1"}
+            t += 0.05
+        assert "block_1" in states and states["block_1"].pose.distance(truth) < 0.004
+        assert np.degrees(states["block_1"].pose.angle_to(truth)) < 3.0
+        assert 10 in ids and ids <= {10, 12, 13}  # the +x tag (and maybe a grazing side one), never the top
+    finally:
+        vt.close()
+        cell.close()
