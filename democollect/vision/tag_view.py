@@ -25,6 +25,8 @@ MIN_TAG_PX = 12.0
 def tag_pixels(spec: CameraSpec, recipe: Recipe) -> dict[str, float]:
     """Object key -> the shorter edge (px) of its best tag's image in `spec` (a static camera) at the nominal
     pose (0: none in view)."""
+    if spec.mount != "world":
+        raise ValueError(f"camera {spec.name!r} rides on the end effector: what it sees depends on the arm")
     k, world_from_cam = intrinsics(spec), camera_pose(spec)
     cam_from_world = world_from_cam.inverse()
     out: dict[str, float] = {}
