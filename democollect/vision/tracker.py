@@ -102,12 +102,11 @@ def resolve_ambiguity(detections: list[ObjectDetection], prior: Pose | None) -> 
     if prior is not None:
         voters.append(([prior], float(np.mean(weights))))
     best, best_score = None, -1.0
-    for opts in options:
-        for rank, cand in enumerate(opts):
-            score = sum(w for o, w in voters if min(c.angle_to(cand) for c in o) <= AGREE_RAD)
-            score -= 1e-9 * rank * score  # a tie: the better-fitting pose
-            if score > best_score:
-                best, best_score = cand, score
+    # the better-fitting poses first, so that a tie goes to them
+    for cand in [o[0] for o in options] + [o[1] for o in options if len(o) > 1]:
+        score = sum(w for o, w in voters if min(c.angle_to(cand) for c in o) <= AGREE_RAD)
+        if score > best_score:
+            best, best_score = cand, score
     out = []
     for d in detections:
         if d.alternative is not None and d.alternative.angle_to(best) < d.pose.angle_to(best):
