@@ -185,8 +185,11 @@ def _station_options(f):
     f = click.option("--port", default=STATION_PORT, show_default=True, type=int, help="UDP port the station listens on")(f)
     f = click.option("--seed", default=0, show_default=True, type=int)(f)
     f = click.option("--operator", default=None, help="simulated headset's operator (default scripted)")(f)
-    f = click.option("--headset", type=click.Choice(["udp", "sim"]), default="udp", show_default=True,
-                     help="udp: wait for a real headset; sim: a simulated headset in-process")(f)
+    f = click.option("--headset", type=click.Choice(["udp", "sim", "web"]), default="udp", show_default=True,
+                     help="udp: wait for a real headset; sim: a simulated headset in-process; web: serve the "
+                          "browser headset page (WebXR, or a desktop gizmo) over HTTPS (docs/webxr.md)")(f)
+    f = click.option("--web-port", default=8443, show_default=True, type=click.IntRange(0, 65535),
+                     help="with --headset web: the TCP port of its HTTPS page and secure WebSocket")(f)
     f = click.option("--protocol", type=click.Choice(["auto", "v1", "openvr"]), default="auto", show_default=True,
                      help="what the headset speaks: auto (told by its first datagram), v1, or openvr (the reference "
                           "Unity app's text protocol); with --headset sim, openvr makes the simulated headset speak it")(f)
@@ -210,19 +213,36 @@ def _listening(host: str) -> Callable[[tuple[str, int]], None]:
     return say
 
 
+def _web_access(say: Callable[[str], None]) -> Callable[[object], None]:
+    """What to print once the web headset's page is served: its URL (and a QR code of it),
+    the pairing code, the certificate's fingerprint."""
+
+    def tell(access) -> None:  # noqa: ANN001 - a web.station.WebHeadsetAccess
+        for line in access.lines():
+            say(line)
+        qr = access.qr_text()
+        if qr is not None:
+            click.echo(qr, err=True)
+        else:
+            say("  (no QR code: pip install segno to show one)")
+
+    return tell
+
+
 @main.command("teleop")
 @_station_options
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, duration, episodes,
+def teleop_cmd(recipe, realtime, objects, headset, web_port, protocol, operator, seed, port, host, duration, episodes,
                as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
-                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime)
+                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime,
+                        web_port=web_port, on_web=_web_access(lambda line: click.echo(line, err=True)))
     if as_json:
         _echo_json(result)
     else:
@@ -243,7 +263,7 @@ def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
               help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
 @click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, episodes, out_dir,
+def record_cmd(recipe, realtime, objects, headset, web_port, protocol, operator, seed, port, host, episodes, out_dir,
                time_limit, reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
@@ -270,6 +290,12 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
         where = ", ".join(f"{a}:{address[1]}" for a in listening_addresses(host)) or f"{host}:{address[1]}"
         view.listening([f"UDP {where}"])  # the panel's one place for the addresses
 
+    tell_web = _web_access(lambda line: click.echo(line, err=True))
+
+    def on_web(access) -> None:  # noqa: ANN001 - a web.station.WebHeadsetAccess
+        tell_web(access)
+        view.listening([f"web {access.urls[0]}"])
+
     def on_manager(manager) -> None:  # noqa: ANN001 - an EpisodeManager
         view.attach(manager)
         if appender is not None:
@@ -287,6 +313,7 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
                 host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit,
                 reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
                 on_listening=on_listening, protocol=protocol, objects=objects, live=live, realtime=realtime,
+                web_port=web_port, on_web=on_web,
             )
     finally:
         if live is not None:

@@ -5,7 +5,8 @@ what differs is its clock and its transport:
 
 - `record` / `teleop`: wall clock, UDP. With `headset="sim"` a simulated headset runs in
   a thread of this process and talks to the station only through UDP on loopback, as a
-  real headset would.
+  real headset would. With `headset="web"` the link is the browser headset's secure
+  WebSocket (democollect/web), the page served on the same port.
 - `sim` (`run_sim`): sim clock, the link over an in-process pipe, the simulated headset
   driven by the clock: the same loop, as fast as the machine allows, deterministic.
 """
@@ -15,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
-from typing import Callable, ContextManager
+from typing import TYPE_CHECKING, Callable, ContextManager
 
 from democollect.core.realtime import realtime_priority
 from democollect.core.station import StationCore
@@ -25,6 +26,9 @@ from democollect.recipes import Recipe
 from democollect.streams import RecordSink
 from democollect.session.manager import EpisodeManager, SessionConfig, SessionSummary
 from democollect.session.stations import open_sim_station, open_station, sim_headset_thread
+
+if TYPE_CHECKING:
+    from democollect.web.station import WebHeadsetAccess
 
 
 def _session(
@@ -39,11 +43,14 @@ def _session(
     on_listening: Callable[[tuple[str, int]], None] | None = None,
     protocol: str = "auto",
     objects: str = "truth",
+    web_port: int | None = None,
+    on_web: Callable[[WebHeadsetAccess], None] | None = None,
 ) -> tuple[SessionSummary, dict]:
-    """Run a session as `config` says (its headset: "sim" or "udp"); the summary and loop figures.
+    """Run a session as `config` says (its headset: "sim", "udp" or "web"); the summary and loop figures.
 
     `on_listening` is called with the bound (host, port) once the station waits for a real
-    headset. `protocol` is what the station hears ("auto", "v1", "openvr"); a simulated
+    UDP headset; `on_web` with the URLs, pairing code and certificate of a web headset's page
+    (served on `web_port`). `protocol` is what the station hears ("auto", "v1", "openvr"); a simulated
     headset speaks openvr when it is "openvr", else v1. Which protocol a headset speaks is
     told to `on_event` when it is first heard.
     """
@@ -51,8 +58,11 @@ def _session(
     if sim_headset:
         host, port = "127.0.0.1", 0  # loopback, any free port: nothing to configure
     with open_station(recipe, seed=config.seed, host=host, port=port, protocol=protocol, on_notice=on_event,
-                      objects=objects) as station:
-        if on_listening is not None and not sim_headset:
+                      objects=objects, headset=config.headset, web_port=web_port) as station:
+        if config.headset == "web":
+            if on_web is not None:
+                on_web(station.transport.access)  # type: ignore[attr-defined]
+        elif on_listening is not None and not sim_headset:
             on_listening(station.transport.address)
         manager = EpisodeManager(station, config, on_event=on_event, should_stop=should_stop, on_status=on_status)
         if on_manager is not None:
@@ -114,6 +124,7 @@ def _loop_figures(station: StationCore, headset_report: dict) -> dict:
         "objects_source": station.rig.objects_source,  # truth or vision (what `--objects auto` chose)
         "link": station.transport.stats.to_dict(),
         "headset": headset_report,
+        **({"web": station.transport.counters()} if hasattr(station.transport, "access") else {}),
     }
 
 
@@ -136,11 +147,14 @@ def run_record(
     objects: str = "truth",
     live: RecordSink | None = None,
     realtime: bool = False,
+    web_port: int | None = None,
+    on_web: Callable[[WebHeadsetAccess], None] | None = None,
 ) -> SessionSummary:
     """Record episodes to MCAP files in out_dir/<task>/.
 
     `protocol`: what the headset speaks; `objects`: "truth" or "vision" (sim); `live`: also serve every
-    recorded message there; `realtime`: the loop thread at real-time priority.
+    recorded message there; `realtime`: the loop thread at real-time priority; `web_port`,
+    `on_web`: the web headset's port and what to tell of its page (`headset="web"`).
     """
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
@@ -148,7 +162,7 @@ def run_record(
         realtime=realtime,
     )
     summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening,
-                              protocol=protocol, objects=objects)
+                              protocol=protocol, objects=objects, web_port=web_port, on_web=on_web)
     return summary
 
 
@@ -166,6 +180,8 @@ def run_teleop(
     protocol: str = "auto",
     objects: str = "truth",
     realtime: bool = False,
+    web_port: int | None = None,
+    on_web: Callable[[WebHeadsetAccess], None] | None = None,
 ) -> dict:
     """Run the loop without recording; with a simulated headset, count episode successes."""
     import time
@@ -177,7 +193,7 @@ def run_teleop(
     )
     should_stop = (lambda: time.monotonic() >= end) if end is not None else None
     summary, loop = _session(recipe, config, host, port, on_event, should_stop=should_stop, on_listening=on_listening,
-                             protocol=protocol, objects=objects)
+                             protocol=protocol, objects=objects, web_port=web_port, on_web=on_web)
     kept = summary.kept
     successes = sum(1 for e in kept if e.label == "success")
     return {

@@ -1,7 +1,7 @@
 """The station core assembled for a session: on the wall clock and UDP, or on a sim clock.
 
 `open_station` is what `record` and `teleop` run on (and the benchmarks that need a real
-link); `open_sim_station` puts a simulated headset on the other end of an in-process link,
+link): UDP, or with `headset="web"` the browser headset's secure WebSocket (democollect/web); `open_sim_station` puts a simulated headset on the other end of an in-process link,
 its frames timers of the sim clock; `sim_headset_thread` runs a simulated headset in real
 time against a UDP station.
 """
@@ -39,17 +39,24 @@ def openvr_options(recipe: Recipe) -> dict:
 @contextmanager
 def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT,
                  protocol: str = "auto", on_notice: Callable[[str], None] | None = None,
-                 objects: str = "truth") -> Iterator[StationCore]:
-    """A ready station core on the wall clock and a bound UDP link; closes everything on exit.
+                 objects: str = "truth", headset: str = "udp", web_port: int | None = None) -> Iterator[StationCore]:
+    """A ready station core on the wall clock and a bound link; closes everything on exit.
 
+    `headset`: "udp" (or "sim": a headset on UDP) binds the UDP link on `port`; "web" serves
+    the browser headset's page and secure WebSocket on `web_port` (default 8443) instead.
     `protocol`: what the headset speaks ("auto": told by its first datagram, "v1",
     "openvr"); `on_notice` hears which one once a headset is heard (link/station_link.py).
     `objects`: where a sim rig's objects come from ("truth" or "vision", rig.make_rig).
     The port is bound first: a port in use fails at once, before hardware is set up.
     """
     with ExitStack() as stack:
-        endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
-                               on_notice=on_notice)
+        if headset == "web":
+            from democollect.web.station import WEB_PORT, open_web_link
+
+            endpoint = open_web_link(recipe, host, WEB_PORT if web_port is None else web_port, on_notice=on_notice)
+        else:
+            endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
+                                   on_notice=on_notice)
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=seed, objects=objects)
         stack.callback(rig.close)

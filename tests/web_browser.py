@@ -1,0 +1,113 @@
+"""Headless Chromium for the web headset tests: Debian's `chromium` driven by Playwright
+for Python (Playwright's own browser download is not used). A test that needs it is
+skipped with a message naming what is missing, never silently."""
+
+from __future__ import annotations
+
+import shutil
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "chromium", "chromium-browser")
+# Software WebGL (SwiftShader): headless Chromium on a machine without a GPU.
+CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
+
+
+def chromium_path() -> str:
+    """Debian's chromium, or a skip naming the package."""
+    for c in CHROMIUM_CANDIDATES:
+        found = shutil.which(c)
+        if found:
+            return found
+    pytest.skip("web headset browser tests need Debian's 'chromium' package (apt-get install -y chromium)")
+
+
+def require_playwright():  # noqa: ANN201 - playwright.sync_api
+    """playwright.sync_api, or a skip naming the package."""
+    try:
+        from playwright import sync_api
+    except ImportError:
+        pytest.skip("web headset browser tests need the 'playwright' Python package (in requirements.lock)")
+    return sync_api
+
+
+@contextmanager
+def browser_page(width: int = 800, height: int = 600) -> Iterator[Any]:
+    """A Playwright page in headless Chromium that accepts the station's self-signed certificate."""
+    exe = chromium_path()
+    sync_api = require_playwright()
+    with sync_api.sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=exe, headless=True, args=CHROMIUM_ARGS)
+        try:
+            context = browser.new_context(ignore_https_errors=True, viewport={"width": width, "height": height})
+            page = context.new_page()
+            errors: list[str] = []
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.errors = errors  # type: ignore[attr-defined]
+            yield page
+        finally:
+            browser.close()
+
+
+@dataclass
+class WebSession:
+    """A `record` session with the web headset, running in a thread of the test."""
+
+    access: Any = None
+    manager: Any = None
+    summary: Any = None
+    error: BaseException | None = None
+    events: list[str] = field(default_factory=list)
+    ready: threading.Event = field(default_factory=threading.Event)
+    thread: threading.Thread | None = None
+
+    @property
+    def url(self) -> str:
+        return self.access.urls[0]
+
+
+@contextmanager
+def web_record_session(out_dir: Path, episodes: int = 1, task: str = "stack_blocks", **options: Any) -> Iterator[WebSession]:
+    """`democollect record --headset web` on 127.0.0.1, any free port, in a thread; quits on exit."""
+    from democollect.recipes import load_recipe
+    from democollect.session import run_record
+
+    s = WebSession()
+
+    def on_web(access: Any) -> None:
+        s.access = access
+        if s.manager is not None:
+            s.ready.set()
+
+    def on_manager(manager: Any) -> None:
+        s.manager = manager
+        if s.access is not None:
+            s.ready.set()
+
+    def run() -> None:
+        try:
+            s.summary = run_record(load_recipe(task), headset="web", host="127.0.0.1", web_port=0, episodes=episodes,
+                                   out_dir=out_dir, on_web=on_web, on_manager=on_manager, on_event=s.events.append,
+                                   reset_time_s=0.2, **options)
+        except BaseException as e:  # noqa: BLE001 - re-raised in the test
+            s.error = e
+        finally:
+            s.ready.set()
+
+    s.thread = threading.Thread(target=run, name="web-record", daemon=True)
+    s.thread.start()
+    assert s.ready.wait(120), "the station did not start"
+    if s.error is not None:
+        raise s.error
+    try:
+        yield s
+    finally:
+        if s.thread.is_alive() and s.manager is not None:
+            s.manager.submit("q")
+        s.thread.join(60)
