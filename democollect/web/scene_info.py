@@ -9,7 +9,7 @@ import json
 
 import numpy as np
 
-from democollect.geometry import world_vector_to_unity
+from democollect.link.codec import to_wire_frame
 from democollect.recipes import Recipe
 from democollect.safety.workspace import Workspace
 
@@ -37,7 +37,9 @@ def workspace_corners(workspace: Workspace) -> np.ndarray:
 def scene_info(recipe: Recipe) -> dict:
     """The page's /scene.json: task, gripper range, headset rate and the walls' corners (Unity frame)."""
     corners = workspace_corners(Workspace.from_spec(recipe.workspace))
-    unity = world_vector_to_unity(corners.T).T if len(corners) else corners
+    # the link's one frame change (codec.py), on the corners as poses with no rotation
+    rows = np.hstack((corners, np.tile([0.0, 0.0, 0.0, 1.0], (len(corners), 1))))
+    unity = to_wire_frame(rows)[:, :3] if len(corners) else corners
     return {
         "task": recipe.name,
         "instruction": recipe.task,
