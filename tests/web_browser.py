@@ -109,5 +109,5 @@ def web_record_session(out_dir: Path, episodes: int = 1, task: str = "stack_bloc
         yield s
     finally:
         if s.thread.is_alive() and s.manager is not None:
-            s.manager.submit("q")
+            s.manager.submit("quit")
         s.thread.join(60)
