@@ -155,6 +155,18 @@ def _wait_state(s, state: EpisodeState, page, timeout_s: float = 30.0) -> None: 
     raise AssertionError(f"the episode never reached {state.name} (it is {s.manager.state.name})")
 
 
+def _start_from_terminal(s, page) -> None:  # noqa: ANN001
+    """Press s on the station's terminal until the episode starts (it refuses while the link is
+    on hold, which a loaded machine drawing a few frames a second can make it for a moment)."""
+    for _ in range(20):
+        s.manager.submit("start_stop")
+        for _ in range(10):
+            page.wait_for_timeout(100)
+            if s.manager.state == EpisodeState.RECORDING:
+                return
+    raise AssertionError("the episode never started")
+
+
 def test_the_desktop_gizmo_drives_the_sim_arm_and_the_recording_follows(tmp_path: Path) -> None:
     with web_record_session(tmp_path, episodes=1) as s, browser_page() as page:
         _open(page, s.url)
@@ -233,3 +245,51 @@ def test_an_emulated_xr_session_maps_the_controller_to_the_goal_and_works_the_bu
     assert min(g["gripper_width"] for g in recorded) < 1e-3  # the trigger closed the gripper
     names = [e["event"] for e in events]
     assert names[0] == "start" and names.count("pause") >= 1 and "label" in names
+
+
+def test_a_blocked_goal_turns_red_and_pulses_and_tracked_hands_send_finger_bends(tmp_path: Path) -> None:
+    with web_record_session(tmp_path, episodes=1) as s, browser_page() as page:
+        page.goto(s.url + "&emulate=quest3")
+        page.wait_for_function("window.democollect && window.democollect.ready", timeout=60_000)
+        page.click("#enter-vr")
+        page.wait_for_function("window.democollect.state.immersive === 'immersive-vr' && window.democollect.state.update",
+                               timeout=30_000)
+        dev = "window.democollect.xrDevice"
+        page.evaluate(f"{dev}.controllers.right.position.set(0.2, 1.1, -0.3)")
+        page.wait_for_timeout(300)
+        _start_from_terminal(s, page)  # from the station's terminal this time
+        page.evaluate(f"{dev}.controllers.right.updateButtonValue('squeeze', 1)")
+        page.wait_for_timeout(200)
+        for i in range(1, 13):  # down through the table, 4 cm a step (no jump): the floor wall rejects it
+            page.evaluate(f"{dev}.controllers.right.position.set(0.2, {1.1 - 0.04 * i}, -0.3)")
+            page.wait_for_timeout(120)
+        # the first goal past the floor is rejected at the wall; those after it, further from the held
+        # pose, as jumps: blocked either way
+        shown = page.wait_for_function("""() => { const d = window.democollect;
+            if (d.state.update.goal.status !== 'blocked' || !d.xr.pulses) return null;
+            return {color: d.world.goal.userData.material.color.getHex(), reason: d.state.update.goal.reason}; }""",
+                                       timeout=20_000).json_value()
+        assert shown["color"] == 0xFF2222 and shown["reason"] in ("workspace walls", "jump")
+        page.wait_for_function("document.getElementById('hud').textContent.includes('goal blocked: ')", timeout=20_000)
+        page.evaluate(f"{dev}.controllers.right.updateButtonValue('squeeze', 0)")
+        # hand tracking: the right hand is the controller, its pinch the gripper
+        page.evaluate(f"{dev}.primaryInputMode = 'hand'; {dev}.hands.right.updatePinchValue(0)")
+        page.wait_for_timeout(600)
+        open_bends = page.evaluate("window.democollect.xr.bends")
+        page.evaluate(f"{dev}.hands.right.updatePinchValue(1)")
+        page.wait_for_timeout(600)
+        pinched = page.evaluate("window.democollect.xr.bends")
+        s.manager.submit("failure")
+        s.thread.join(60)
+    assert open_bends is not None and pinched is not None
+    assert pinched[0] + pinched[1] > open_bends[0] + open_bends[1] + 0.1  # thumb and index curl to pinch
+    (episode,) = s.summary.kept
+    ep = read_episode(episode.path)
+    walls = [d for _t, d in ep.topic(ch.SAFETY_DECISION) if d["outcome"] == "rejected_wall"]
+    assert walls and all(d["goal_pose"]["position"][2] < 0.05 for d in walls)  # the floor rejected the goal
+    recorded = [g for _t, g in ep.topic(ch.HEADSET_GOAL)]
+    bends = [g["finger_bends"] for g in recorded if g["finger_bends"] is not None]
+    assert bends, "no frame carried finger bends"
+    assert np.allclose(bends[-1], pinched, atol=1e-5)
+    widths = [g["gripper_width"] for g in recorded if g["finger_bends"] is not None]
+    assert widths[-1] < widths[0]  # the pinch closes the gripper

@@ -38,7 +38,7 @@ def require_playwright():  # noqa: ANN201 - playwright.sync_api
 
 
 @contextmanager
-def browser_page(width: int = 800, height: int = 600) -> Iterator[Any]:
+def browser_page(width: int = 480, height: int = 360) -> Iterator[Any]:
     """A Playwright page in headless Chromium that accepts the station's self-signed certificate."""
     exe = chromium_path()
     sync_api = require_playwright()
@@ -72,12 +72,23 @@ class WebSession:
         return self.access.urls[0]
 
 
+# Headless Chromium draws with SwiftShader on the CPU: on a loaded machine a few frames a
+# second, with gaps past the recipe's 0.25 s deadman. The tests of the page are not tests of
+# the deadman, so their station allows this much between goals.
+BROWSER_LINK_TIMEOUT_S = 2.0
+
+
 @contextmanager
-def web_record_session(out_dir: Path, episodes: int = 1, task: str = "stack_blocks", **options: Any) -> Iterator[WebSession]:
+def web_record_session(out_dir: Path, episodes: int = 1, task: str = "stack_blocks",
+                       link_timeout_s: float = BROWSER_LINK_TIMEOUT_S, **options: Any) -> Iterator[WebSession]:
     """`democollect record --headset web` on 127.0.0.1, any free port, in a thread; quits on exit."""
-    from democollect.recipes import load_recipe
+    from democollect.recipes import load_recipe, parse_recipe
     from democollect.session import run_record
 
+    base = load_recipe(task)
+    data = base.model_dump(mode="json", exclude={"source"})
+    data["safety"]["link_timeout"] = link_timeout_s
+    recipe = parse_recipe(data, source=f"<{task}, link_timeout {link_timeout_s} s>")
     s = WebSession()
 
     def on_web(access: Any) -> None:
@@ -92,7 +103,7 @@ def web_record_session(out_dir: Path, episodes: int = 1, task: str = "stack_bloc
 
     def run() -> None:
         try:
-            s.summary = run_record(load_recipe(task), headset="web", host="127.0.0.1", web_port=0, episodes=episodes,
+            s.summary = run_record(recipe, headset="web", host="127.0.0.1", web_port=0, episodes=episodes,
                                    out_dir=out_dir, on_web=on_web, on_manager=on_manager, on_event=s.events.append,
                                    reset_time_s=0.2, **options)
         except BaseException as e:  # noqa: BLE001 - re-raised in the test

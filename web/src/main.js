@@ -114,14 +114,16 @@ async function boot() {
     }
     const goal = { position: frames.threeToUnityPosition(world.goal.position),
       quaternion: frames.threeToUnityQuaternion(world.goal.quaternion) };
+    state.live = link.live;
+    hud.show(state, !!state.immersive);
+    renderer.render(world.scene, camera);
+    // Sent once the frame is drawn, so the station's answer is read while the page idles
+    // rather than waiting behind the drawing (a headset's round trip is then the link's).
     if (!watch) {
       frameStats.sentBytes += link.sendFrame({ goal, width, controller: controller || goal, held, bends,
         known: world.knownKeys(), unknown: world.unknownKeys(), goalValid });
     }
     frameStats.frames++;
-    state.live = link.live;
-    hud.show(state, !!state.immersive);
-    renderer.render(world.scene, camera);
   });
 
   // For tests and for a curious operator's console.
