@@ -52,7 +52,9 @@ async function boot() {
     onUpdate: (u) => {
       world.apply(u);
       state.update = u;
-      if (!state.goalHome) goHome();
+      // The desktop gizmo has no hand to bring back: a goal the station holds off as a jump
+      // (after a link hold) goes back on the hand, which is what re-engaging asks for.
+      if (!state.goalHome || (!state.immersive && u.goal.status === "blocked" && u.goal.reason === "jump")) goHome();
     },
     onState: (s) => { state.linkState = s; },
   });
