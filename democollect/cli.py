@@ -658,6 +658,25 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     _bench_out("bench latency", result, as_json)
 
 
+@bench.command("web")
+@click.option("--objects", default=4, show_default=True, type=click.IntRange(min=1))
+@click.option("--duration", default=20.0, show_default=True, type=float, help="seconds of each of the two runs")
+@click.option("--json", "as_json", is_flag=True)
+def bench_web_cmd(objects: int, duration: float, as_json: bool) -> None:
+    """Round trip through the web headset page in headless Chromium, beside the UDP simulated headset's."""
+    from democollect.bench.web_bench import bench_web
+
+    with _working("bench web", 2 * duration, enabled=not as_json):
+        result = bench_web(objects=objects, duration_s=duration)
+    if as_json:
+        _echo_json(result)
+    else:
+        rows = [(f"web {k}", v) for k, v in result["web"].items()]
+        rows += [(f"udp {k}", v) for k, v in result["udp"].items()]
+        rows += [(k, v) for k, v in result.items() if "ratio" in k]
+        _table("bench web", rows)
+
+
 @bench.command("record")
 @click.option("--seconds", default=5.0, show_default=True, type=float)
 @click.option("--json", "as_json", is_flag=True)

@@ -4,7 +4,6 @@ skipped with a message naming what is missing, never silently."""
 
 from __future__ import annotations
 
-import shutil
 import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -14,36 +13,26 @@ from typing import Any
 
 import pytest
 
-CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "chromium", "chromium-browser")
-# Software WebGL (SwiftShader): headless Chromium on a machine without a GPU.
-CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
 
+def require_browser() -> None:
+    """Skip, naming the package, when Chromium or Playwright is missing."""
+    from democollect.web.browser import missing
 
-def chromium_path() -> str:
-    """Debian's chromium, or a skip naming the package."""
-    for c in CHROMIUM_CANDIDATES:
-        found = shutil.which(c)
-        if found:
-            return found
-    pytest.skip("web headset browser tests need Debian's 'chromium' package (apt-get install -y chromium)")
-
-
-def require_playwright():  # noqa: ANN201 - playwright.sync_api
-    """playwright.sync_api, or a skip naming the package."""
-    try:
-        from playwright import sync_api
-    except ImportError:
-        pytest.skip("web headset browser tests need the 'playwright' Python package (in requirements.lock)")
-    return sync_api
+    what = missing()
+    if what is not None:
+        pytest.skip(f"web headset browser tests need {what}")
 
 
 @contextmanager
 def browser_page(width: int = 480, height: int = 360) -> Iterator[Any]:
     """A Playwright page in headless Chromium that accepts the station's self-signed certificate."""
-    exe = chromium_path()
-    sync_api = require_playwright()
-    with sync_api.sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=exe, headless=True, args=CHROMIUM_ARGS)
+    require_browser()
+    from playwright.sync_api import sync_playwright
+
+    from democollect.web.browser import launch
+
+    with sync_playwright() as pw:
+        browser = launch(pw)
         try:
             context = browser.new_context(ignore_https_errors=True, viewport={"width": width, "height": height})
             page = context.new_page()

@@ -21,6 +21,7 @@ from __future__ import annotations
 import asyncio
 import errno
 import logging
+import sys
 import threading
 from collections import deque
 from collections.abc import Callable
@@ -37,6 +38,7 @@ from democollect.web.assets import Asset
 from democollect.web.pairing import code_matches
 
 LINK_PATH = "/link"
+_SWITCH_INTERVAL_S = 0.0005
 _MAX_MESSAGE = 1 << 16  # a v1 datagram is at most 1228 bytes; anything far larger is not one
 
 
@@ -67,12 +69,17 @@ class WebSocketWire:
         self._stop: asyncio.Future | None = None
         self._address: Address | None = None
         self._error: BaseException | None = None
+        # The server thread shares the GIL with the station's loop (pybullet steps hold it):
+        # switch often, or a datagram waits up to the default 5 ms for its turn each way.
+        self._switch_interval = sys.getswitchinterval()
+        sys.setswitchinterval(min(self._switch_interval, _SWITCH_INTERVAL_S))
         started = threading.Event()
         self._thread = threading.Thread(target=self._run, args=(host, port, started), name="web-headset", daemon=True)
         self._thread.start()
         started.wait()
         if self._error is not None:
             self._thread.join()
+            sys.setswitchinterval(self._switch_interval)
             raise self._error
 
     # --- the DatagramWire -------------------------------------------------------------
@@ -123,6 +130,7 @@ class WebSocketWire:
             except RuntimeError:
                 pass
             self._thread.join(timeout=5.0)
+            sys.setswitchinterval(self._switch_interval)
 
     # --- the server thread --------------------------------------------------------------
 
