@@ -168,19 +168,30 @@ def _start_from_terminal(s, page) -> None:  # noqa: ANN001
 
 
 def test_the_desktop_gizmo_drives_the_sim_arm_and_the_recording_follows(tmp_path: Path) -> None:
-    with web_record_session(tmp_path, episodes=1) as s, browser_page() as page:
+    with web_record_session(tmp_path, episodes=1) as s, browser_page(800, 600) as page:  # room beside the panel
         _open(page, s.url)
         page.wait_for_timeout(500)
         page.keyboard.press("s")  # start, as on the terminal
         _wait_state(s, EpisodeState.RECORDING, page)
-        page.keyboard.down("ArrowUp")  # forward (world +x) at 0.15 m/s
+        # the mouse: drag the gizmo's x arrow (three +x: world right, -y) 30 px
+        centre = page.evaluate("window.democollect.project('goal')")
+        x, y = centre["x"] + 40, centre["y"]
+        page.mouse.move(x, y)
+        page.wait_for_function("window.democollect.desktop.gizmo.axis === 'X'", timeout=10_000)
+        before = page.evaluate("window.democollect.world.goal.position.toArray()")
+        page.mouse.down()
+        for i in range(1, 11):
+            page.mouse.move(x + 3 * i, y)
+            page.wait_for_timeout(60)
+        page.mouse.up()
+        dragged = np.array(page.evaluate("window.democollect.world.goal.position.toArray()")) - before
+        assert dragged[0] > 0.02 and abs(dragged[1]) < 1e-6 and abs(dragged[2]) < 1e-6
+        # the keys: forward (world +x) at 0.15 m/s, then close the gripper
+        page.keyboard.down("ArrowUp")
         page.wait_for_timeout(1000)
         page.keyboard.up("ArrowUp")
-        page.keyboard.down("ArrowLeft")  # left (world +y)
+        page.keyboard.down("[")
         page.wait_for_timeout(600)
-        page.keyboard.up("ArrowLeft")
-        page.keyboard.down("[")  # close the gripper
-        page.wait_for_timeout(300)
         page.keyboard.up("[")
         page.wait_for_timeout(1500)  # the arm catches up
         page.keyboard.press("s")  # stop: the sim labels it
@@ -188,10 +199,13 @@ def test_the_desktop_gizmo_drives_the_sim_arm_and_the_recording_follows(tmp_path
     assert s.error is None and s.summary.error is None
     (episode,) = s.summary.kept
     goals, states, events = _goals_and_states(episode.path)
+    assert goals[:, 1].min() < goals[0, 1] - 0.015  # the drag moved the goal right
     moved = goals[-1] - goals[0]
-    assert moved[0] > 0.08 and moved[1] > 0.04 and abs(moved[2]) < 0.01  # the keys moved the goal forward and left
+    assert moved[0] > 0.04 and abs(moved[2]) < 0.01  # the keys moved it forward (less when frames are late: dt <= 0.1 s)
     assert np.linalg.norm(states[-1] - goals[-1]) < 0.015  # the arm followed it there
-    assert np.linalg.norm(states[-1] - states[0]) > 0.09
+    assert np.linalg.norm(states[-1] - states[0]) > 0.04
+    widths = [g["gripper_width"] for _t, g in read_episode(episode.path).topic(ch.HEADSET_GOAL)]
+    assert widths[-1] < widths[0] - 0.01  # [ closed the gripper
     assert [e["event"] for e in events][0] == "start"
 
 

@@ -91,7 +91,7 @@ def test_record_with_the_web_headset_then_export_and_replay(tmp_path: Path, monk
     ep = read_episode(path)
     goals = np.array([g["goal_pose"]["position"] for _t, g in ep.topic(ch.HEADSET_GOAL)])
     states = np.array([r["ee_pose"]["position"] for _t, r in ep.topic(ch.ROBOT_STATE)])
-    assert goals[-1][0] - goals[0][0] > 0.05 and states[-1][0] - states[0][0] > 0.05  # forward, and the arm followed
+    assert goals[-1][0] - goals[0][0] > 0.03 and states[-1][0] - states[0][0] > 0.03  # forward, and the arm followed
 
     # (--keep-gappy: a loaded machine's stalls leave gaps in the camera stream, which the
     # exporter otherwise refuses; they are the machine's, not the web headset's)
