@@ -38,8 +38,9 @@ export class HeadsetLink {
     const ws = new WebSocket(this.url);
     ws.binaryType = "arraybuffer";
     ws.onopen = () => this._setState("open");
-    ws.onclose = (e) => {
-      this._setState(e.code === 1006 && this.state === "connecting" ? "refused" : "closed");
+    ws.onclose = () => {
+      // A refused pairing code (HTTP 403) and an unreachable station look alike from here.
+      this._setState(this.state === "open" ? "closed: reconnecting" : "cannot connect (wrong pairing code, or no station)");
       setTimeout(() => { if (this.state !== "open") this._open(); }, 1000); // keep trying, as a headset keeps sending
     };
     ws.onmessage = (e) => this._receive(new Uint8Array(e.data));
