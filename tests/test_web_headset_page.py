@@ -137,6 +137,11 @@ def test_the_page_codec_is_the_station_codec_byte_for_byte(tmp_path: Path) -> No
                                 "count": 10, "elapsed": 12.5}
         assert m["creates"][0]["name"] == "red é" and np.allclose(m["creates"][0]["size"], [0.04, 0.05, 0.06])
         assert m["deletes"] == ["gone"] and m["seq"] == 9
+        # a page with a wrong pairing code is refused, says so, and the station counts it
+        intruder = page.context.new_page()
+        intruder.goto(re.sub(r"token=\w+", "token=WRONG2", s.url))
+        intruder.wait_for_function("document.getElementById('hud').textContent.includes('cannot connect')", timeout=30_000)
+        assert s.manager.station.transport.web.refused >= 1
 
 
 def _goals_and_states(path: Path) -> tuple[np.ndarray, np.ndarray, list[dict]]:
