@@ -73,22 +73,26 @@ def _page_round_trips(objects: int, duration_s: float) -> dict[str, Any]:
                     page.wait_for_function("window.democollect && window.democollect.ready && "
                                            "window.democollect.state.update", timeout=120_000)
                     page.wait_for_timeout(WARMUP_S * 1000)
-                    start = page.evaluate("[window.democollect.link.rtts.length, window.democollect.link.framesSent]")
+                    probe = ("[window.democollect.link.rtts.length, window.democollect.link.framesSent, "
+                             "window.democollect.frameStats.renderMs, window.democollect.link.rtts]")
+                    start = page.evaluate(probe)
                     page.wait_for_timeout(duration_s * 1000)
-                    rtts, frames = page.evaluate("[window.democollect.link.rtts, window.democollect.link.framesSent]")
+                    end = page.evaluate(probe)
                 finally:
                     browser.close()
         finally:
             stop.set()
             runner.join(5.0)
-        rtts = np.asarray(rtts[start[0]:], dtype=float)
+        rtts = np.asarray(end[3][start[0]:], dtype=float)
+        frames = end[1] - start[1]
         link = station.transport.stats
         st = station.stats
         return {
             "rtt_ms_p50": float(np.percentile(rtts, 50)) if rtts.size else None,
             "rtt_ms_p99": float(np.percentile(rtts, 99)) if rtts.size else None,
             "round_trips": int(rtts.size),
-            "page_frames_per_s": (frames - start[1]) / duration_s,
+            "page_frames_per_s": frames / duration_s,
+            "page_draw_ms_mean": (end[2] - start[2]) / frames if frames else None,  # renderer.render() per frame
             "goals_received": st.goals_received,
             "malformed": link.malformed,
             "refused": station.transport.web.refused,

@@ -31,7 +31,7 @@ async function boot() {
   const info = await (await fetch("/scene.json")).json();
   $("task").textContent = info.instruction || info.task;
 
-  const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true });
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setSize(window.innerWidth, window.innerHeight);
   renderer.xr.enabled = true;
@@ -97,7 +97,7 @@ async function boot() {
   });
 
   let last = performance.now();
-  const frameStats = { frames: 0, sentBytes: 0 };
+  const frameStats = { frames: 0, sentBytes: 0, renderMs: 0 };
   renderer.setAnimationLoop((time, xrFrame) => {
     const dt = Math.min(0.1, (time - last) / 1000);
     last = time;
@@ -118,7 +118,9 @@ async function boot() {
       quaternion: frames.threeToUnityQuaternion(world.goal.quaternion) };
     state.live = link.live;
     hud.show(state, !!state.immersive);
+    const drawStart = performance.now();
     renderer.render(world.scene, camera);
+    frameStats.renderMs += performance.now() - drawStart;
     // Sent once the frame is drawn, so the station's answer is read while the page idles
     // rather than waiting behind the drawing (a headset's round trip is then the link's).
     if (!watch) {
