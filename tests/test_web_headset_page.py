@@ -312,3 +312,22 @@ def test_a_blocked_goal_turns_red_and_pulses_and_tracked_hands_send_finger_bends
     assert np.allclose(bends[-1], pinched, atol=1e-5)
     widths = [g["gripper_width"] for g in recorded if g["finger_bends"] is not None]
     assert widths[-1] < widths[0]  # the pinch closes the gripper
+
+
+def test_an_emulated_passthrough_session_enters_ar_without_a_background(tmp_path: Path) -> None:
+    with web_record_session(tmp_path) as s, browser_page() as page:
+        page.goto(s.url + "&emulate=quest3")
+        page.wait_for_function("window.democollect && window.democollect.ready", timeout=60_000)
+        assert page.is_visible("#enter-ar")  # offered where the device has immersive-ar
+        page.click("#enter-ar")
+        page.wait_for_function("window.democollect.state.immersive === 'immersive-ar'", timeout=30_000)
+        shown = page.evaluate("""() => ({background: window.democollect.world.scene.background,
+            root: window.democollect.world.root.position.toArray()})""")
+        assert shown["background"] is None  # the room shows through
+        assert shown["root"] == [0, 0.8, -0.3]  # the robot base placed in front of the operator
+        page.wait_for_function("window.democollect.state.update !== null", timeout=30_000)
+        page.evaluate("window.democollect.xrDevice.activeSession.end()")
+        page.wait_for_function("window.democollect.state.immersive === null", timeout=10_000)
+        # back on the desktop: the view and its background again
+        assert page.evaluate("[window.democollect.world.scene.background !== null, "
+                             "window.democollect.world.root.position.toArray()]") == [True, [0, 0, 0]]
