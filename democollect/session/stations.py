@@ -1,7 +1,7 @@
 """The station core assembled for a session: on the wall clock and UDP, or on a sim clock.
 
 `open_station` is what `record` and `teleop` run on (and the benchmarks that need a real
-link); `open_sim_station` puts a simulated headset on the other end of an in-process link,
+link): UDP, or with `headset="web"` the browser headset's secure WebSocket (democollect/web); `open_sim_station` puts a simulated headset on the other end of an in-process link,
 its frames timers of the sim clock; `sim_headset_thread` runs a simulated headset in real
 time against a UDP station.
 """
@@ -45,10 +45,12 @@ def station_pairing(insecure: bool) -> Pairing | None:
 @contextmanager
 def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int = STATION_PORT,
                  protocol: str = "auto", on_notice: Callable[[str], None] | None = None,
-                 objects: str = "truth", insecure: bool = False,
-                 bandwidth_bits: float | None = None) -> Iterator[StationCore]:
-    """A ready station core on the wall clock and a bound UDP link; closes everything on exit.
+                 objects: str = "truth", insecure: bool = False, bandwidth_bits: float | None = None,
+                 headset: str = "udp", web_port: int | None = None) -> Iterator[StationCore]:
+    """A ready station core on the wall clock and a bound link; closes everything on exit.
 
+    `headset`: "udp" (or "sim": a headset on UDP) binds the UDP link on `port`; "web" serves
+    the browser headset's page and secure WebSocket on `web_port` (default 8443) instead.
     `protocol`: what the headset speaks ("auto": told by its first datagram, "v1",
     "openvr"); `on_notice` hears which one once a headset is heard (link/station_link.py).
     `objects`: where a sim rig's objects come from ("truth" or "vision", rig.make_rig).
@@ -59,10 +61,15 @@ def open_station(recipe: Recipe, seed: int = 0, host: str = "0.0.0.0", port: int
     The port is bound first: a port in use fails at once, before hardware is set up.
     """
     with ExitStack() as stack:
-        cap = bandwidth_bits if bandwidth_bits is not None else recipe.rates.scene_bandwidth_bits
-        endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
-                               on_notice=on_notice, pairing=station_pairing(insecure), lock_openvr=not insecure,
-                               bandwidth_bits=cap)
+        if headset == "web":
+            from democollect.web.station import WEB_PORT, open_web_link
+
+            endpoint = open_web_link(recipe, host, WEB_PORT if web_port is None else web_port, on_notice=on_notice)
+        else:
+            cap = bandwidth_bits if bandwidth_bits is not None else recipe.rates.scene_bandwidth_bits
+            endpoint = StationLink(host=host, port=port, protocol=protocol, openvr=openvr_options(recipe),
+                                   on_notice=on_notice, pairing=station_pairing(insecure), lock_openvr=not insecure,
+                                   bandwidth_bits=cap)
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=seed, objects=objects)
         stack.callback(rig.close)
