@@ -351,6 +351,10 @@ class StationCore:
         budget = getattr(self.transport, "scene_budget", None)  # the link's, under its bandwidth cap
         delta = self.sync.step(self._objects, self._headset_known, self._headset_unknown, now=now,
                                hand=hand.position, budget=budget() if budget is not None else None)
+        for text in self.sync.take_notices():
+            notice = getattr(self.transport, "notice", None)  # the link tells the operator (StationLink.notice)
+            if notice is not None:
+                notice(text)
         msg = delta.apply_to(
             StationUpdate(
                 hand_pose=hand,

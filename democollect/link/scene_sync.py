@@ -134,6 +134,8 @@ class SceneSync:
         self.refresh_s = refresh_s
         self.totals = SyncTotals()
         self.last = SyncReport()
+        self.notices: list[str] = []
+        self._said_outgrown = False
         self._slot: dict[str, int] = {}
         self._sent_q = np.zeros((0, ROW_FLOATS), dtype=np.int64)  # quantised state last sent
         self._sent_at = np.zeros(0)  # when it was sent (-inf: never)
@@ -308,6 +310,15 @@ class SceneSync:
         t.creates += creates
         t.deletes += deletes
         self.last = SyncReport(n, sent, creates, deletes, deferred, creates_waiting, deletes_waiting)
+        if (deferred or creates_waiting) and not self._said_outgrown:  # said once, as the reference station never did
+            self._said_outgrown = True
+            self.notices.append(f"the scene ({n} objects) does not fit one update: each carries the objects "
+                                "nearest the hand and the moving ones first, the rest in later updates")
+
+    def take_notices(self) -> list[str]:
+        """What the sync has to say (once each) since the last call."""
+        out, self.notices = self.notices, []
+        return out
 
 
 def _same(a: list[str], b: list[str]) -> bool:

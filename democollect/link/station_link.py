@@ -318,6 +318,10 @@ class StationLink(OnWire):
             self._said.add(key)
             self._notice(text)
 
+    def notice(self, text: str) -> None:
+        """Tell the operator something about the link (the station's notice callback)."""
+        self._notice(text)
+
     def _notice(self, text: str) -> None:
         if self.on_notice is not None:
             self.on_notice(text)

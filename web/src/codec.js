@@ -19,7 +19,7 @@ const FLAG_NO_GOAL = 0x02;
 export const BUTTONS = ["pause", "start_stop", "success", "failure", "discard"];
 export const GOAL_STATUS = ["none", "accepted", "clamped", "blocked"];
 export const BLOCK_REASON = { 0: "none", 1: "workspace walls", 2: "step/speed limit", 3: "jump", 4: "paused",
-  5: "link", 6: "not ready", 7: "invalid", 255: "other" };
+  5: "link", 6: "not ready", 7: "invalid", 8: "another headset drives", 255: "other" };
 export const EPISODE_STATE = ["idle", "recording", "resetting", "awaiting label", "done"];
 export const EPISODE_LABEL = ["none", "success", "failure", "discarded"];
 export const LINK_STATE = ["unknown", "live", "hold", "lost"];
@@ -174,9 +174,11 @@ export function decodeStationUpdatePayload(p) {
     creates.push({ type, key, name, size: r.fs(3), color: r.fs(4) });
   }
   const deletes = r.keys();
+  // what the station dropped since it started (docs/protocol.md, StationUpdate): a headset sees its frames refused
+  const drops = { malformed: r.u32(), stale: r.u32(), unauthenticated: r.u32(), refused: r.u32() };
   r.done();
   return { hand, width, goal: { status, reason, text, seq: goalSeq, sentNs: goalSentNs },
-    episode: { state, label, paused: (flags & 1) === 1, link, index, count, elapsed }, updates, creates, deletes };
+    episode: { state, label, paused: (flags & 1) === 1, link, index, count, elapsed }, updates, creates, deletes, drops };
 }
 
 /**
