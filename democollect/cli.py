@@ -427,11 +427,26 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
 @click.option("--only", type=click.Choice(["success", "all"]), default="success", show_default=True)
 @click.option("--keep-gappy", is_flag=True, help="keep episodes whose streams have gaps beyond the tolerance")
 @click.option("--overwrite", is_flag=True)
+@click.option("--render/--no-render", default=True, show_default=True,
+              help="re-render sim episodes' cameras at every frame from the recorded robot and object states "
+                   "(the default for sim episodes with cameras); --no-render keeps the recorded frames. "
+                   "Real-camera episodes always keep theirs")
+@click.option("--image-size", default=None, metavar="WxH", help="size of the re-rendered cameras, e.g. 224x224 "
+              "(default the recipe's)")
+@click.option("--camera", "cameras", multiple=True, metavar="NAME[=SPEC]",
+              help="an extra re-rendered viewpoint (repeatable): NAME, a recipe camera (e.g. tags), or "
+                   "'NAME={position: [x, y, z], look_at: [x, y, z]}' with any recipe camera field (up, fov_deg, "
+                   "width, height)")
+@click.option("--render-workers", default=None, type=click.IntRange(min=0),
+              help="render processes (default one per core; 0 renders in this process)")
 @click.option("--json", "as_json", is_flag=True)
-def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_json) -> None:
+def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, render, image_size, cameras,
+               render_workers, as_json) -> None:
     """Export recorded episodes as a LeRobot dataset."""
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     from democollect.export.lerobot_export import export_lerobot
+
+    options = _render_options(render, image_size, cameras, render_workers)
 
     bar = None
     if not as_json:
@@ -442,10 +457,11 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
         with bar:
             task_id = bar.add_task("exporting", total=None)
             summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                     keep_gappy=keep_gappy,
+                                     keep_gappy=keep_gappy, render=options,
                                      progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
     else:
-        summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite, keep_gappy=keep_gappy)
+        summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
+                                 keep_gappy=keep_gappy, render=options)
     data = summary.to_dict()
     if as_json:
         _echo_json(data)
@@ -459,6 +475,25 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
         click.echo(f"  skipped {s['path']}: {s['reason']}")
     click.echo("load it with:")
     click.echo(f"  {_load_snippet(data['repo_id'], Path(out))}")
+
+
+def _render_options(render: bool, image_size: str | None, cameras: tuple[str, ...], workers: int | None):  # noqa: ANN202
+    """export's re-rendering options (None: --no-render); a usage error for a malformed size or camera."""
+    from democollect.export.render import RenderOptions, parse_camera, parse_image_size
+
+    if not render:
+        if image_size or cameras:
+            raise click.UsageError("--image-size and --camera re-render cameras: they cannot go with --no-render")
+        return None
+    try:
+        size = parse_image_size(image_size) if image_size else None
+        extras = tuple(parse_camera(c) for c in cameras)
+    except ValueError as e:
+        raise click.UsageError(str(e)) from None
+    names = [e.name for e in extras]
+    if len(set(names)) != len(names):
+        raise click.UsageError(f"--camera: each extra viewpoint needs its own name (got {', '.join(names)})")
+    return RenderOptions(image_size=size, cameras=extras, workers=workers)
 
 
 def _load_snippet(repo_id: str, root: Path) -> str:

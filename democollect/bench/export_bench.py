@@ -7,6 +7,11 @@ end to end (reading the MCAP files, resampling, LeRobot's writer, video encoding
 finalize). x real time = seconds of demonstration exported / wall-clock seconds, the
 best of `repeats` runs. Importing lerobot (torch) and the first, warm-up export are
 one-off costs of the process and are timed separately.
+
+The re-rendering export (`export --render`, the CLI's default for sim episodes) exports the
+same recordings with the recipe's 320x240 camera rendered anew at every one of its 30 fps
+frames, from the recorded joints and object poses, in render processes (one per core):
+`render_x_realtime`. The recorded JPEGs are not read then.
 """
 
 from __future__ import annotations
@@ -17,6 +22,8 @@ from pathlib import Path
 from typing import Any
 
 from democollect.export.lerobot_export import DEFAULT_VIDEO_CODEC, require_lerobot, export_lerobot
+from democollect.export.render import RenderOptions
+from democollect.export.render_pool import default_workers
 from democollect.export.synthetic import SyntheticSpec, write_synthetic_episode
 
 
@@ -26,12 +33,12 @@ def _record(directory: Path, episodes: int, duration_s: float, camera_hz: float)
         write_synthetic_episode(directory / f"episode_{i:03d}.mcap", spec, index=i)
 
 
-def _run(recordings: Path, out: Path, fps: int, repeats: int) -> dict[str, Any]:
+def _run(recordings: Path, out: Path, fps: int, repeats: int, render: RenderOptions | None = None) -> dict[str, Any]:
     """Export `repeats` times; the fastest run counts (the others met a busy machine)."""
     runs = []
     for i in range(repeats):
         target = out.with_name(f"{out.name}_{i}")
-        runs.append(export_lerobot([recordings], target, repo_id=f"bench/{out.name}", fps=fps))
+        runs.append(export_lerobot([recordings], target, repo_id=f"bench/{out.name}", fps=fps, render=render))
     best = min(runs, key=lambda s: s.seconds)
     return {
         "frames": best.frames,
@@ -45,15 +52,18 @@ def _run(recordings: Path, out: Path, fps: int, repeats: int) -> dict[str, Any]:
 
 
 def bench_export(
-    episodes: int = 3, duration_s: float = 20.0, fps: int = 30, repeats: int = 2, workdir: Path | None = None
+    episodes: int = 3, duration_s: float = 20.0, fps: int = 30, repeats: int = 2, workdir: Path | None = None,
+    render_workers: int | None = None,
 ) -> dict[str, Any]:
-    """Export synthetic recordings state-only and with one 320x240 camera; returns the figures.
+    """Export synthetic recordings state-only, with one 320x240 camera, and with it re-rendered; returns the figures.
 
-    Keys: state_only_x_realtime, with_video_x_realtime (the headline numbers, best of
-    `repeats` runs), the same as frames per second, per-case details (frames, seconds of
-    each run, dataset size), the set-up, and the one-off import_s / warmup_s.
+    Keys: state_only_x_realtime, with_video_x_realtime, render_x_realtime (the headline
+    numbers, best of `repeats` runs), the same as frames per second, per-case details
+    (frames, seconds of each run, dataset size), the set-up, and the one-off import_s / warmup_s.
     `workdir` keeps the recordings and datasets there (default: a temporary directory, removed).
+    `render_workers`: render processes of the re-rendering export (default one per core).
     """
+    workers = default_workers() if render_workers is None else render_workers
     t = time.perf_counter()
     require_lerobot()
     import_s = time.perf_counter() - t
@@ -68,17 +78,23 @@ def bench_export(
         warmup_s = time.perf_counter() - t
         state = _run(base / "state_only", base / "dataset_state_only", fps, repeats)
         video = _run(base / "with_video", base / "dataset_with_video", fps, repeats)
+        rendered = _run(base / "with_video", base / "dataset_rendered", fps, repeats, RenderOptions(workers=workers))
     return {
         "state_only_x_realtime": state["x_realtime"],
         "with_video_x_realtime": video["x_realtime"],
+        "render_x_realtime": rendered["x_realtime"],
         "state_only_frames_per_s": state["frames_per_s"],
         "with_video_frames_per_s": video["frames_per_s"],
+        "render_frames_per_s": rendered["frames_per_s"],
         "state_only": state,
         "with_video": video,
+        "rendered": rendered,
+        "render_workers": workers,
         "episodes": episodes,
         "episode_s": duration_s,
         "fps": fps,
-        "streams": "state/commands/goals 90 Hz, objects 30 Hz; video: 1 camera 320x240 JPEG at 15 Hz",
+        "streams": "state/commands/goals 90 Hz, objects 30 Hz; video: 1 camera 320x240 JPEG at 15 Hz; "
+                   "rendered: that camera rendered at every frame",
         "video_codec": DEFAULT_VIDEO_CODEC,
         "repeats": repeats,
         "import_s": import_s,

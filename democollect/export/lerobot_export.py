@@ -44,6 +44,7 @@ from democollect.export.episode_frames import (
 )
 from democollect.export.features import ACTION, ENVIRONMENT, STATE, ExportLayout, image_key
 from democollect.export.read import read_topics, recorded_topics
+from democollect.export.render import EpisodeRenderer, RenderOptions, rendered_layout, without_cameras
 from democollect.export.sidecar import EpisodeRecord, episode_record, write_sidecar
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
 
@@ -323,6 +324,7 @@ def export_lerobot(
     *,
     tolerances: Tolerances = Tolerances(),
     video_codec: str = DEFAULT_VIDEO_CODEC,
+    render: RenderOptions | None = None,
 ) -> ExportSummary:
     """Export recorded episodes to a LeRobot dataset at `out`; returns what was done.
 
@@ -332,6 +334,8 @@ def export_lerobot(
     only: "success" keeps episodes labelled success; "all" keeps every labelled or unlabelled one.
     keep_gappy: also export episodes with stale frames (otherwise they are skipped and reported).
     progress: called before the first and after each input recording.
+    render: re-render sim episodes' cameras at every frame from the recorded scene
+        (export/render.py; `democollect export` does by default); None keeps the recorded frames.
     Raises ExportError (clear message) when the export cannot go ahead — `out` exists
     without `overwrite`, no inputs, lerobot missing, no episode left to export — or fails;
     in every case nothing is left at `out` (an existing dataset is only replaced at the end).
@@ -376,6 +380,7 @@ def export_lerobot(
 
     from democollect.export.lerobot_compat import quiet_writer
 
+    renderer = EpisodeRenderer(render) if render is not None else None
     try:
         with quiet_writer():
             if progress is not None:
@@ -383,7 +388,7 @@ def export_lerobot(
             for i, path in enumerate(files):
                 ok = False
                 try:
-                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances))
+                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances, renderer))
                     ok = True
                 except _Skip as e:
                     skipped.append(SkippedEpisode(str(path), str(e)))
@@ -409,6 +414,9 @@ def export_lerobot(
         if isinstance(e, (ExportError, KeyboardInterrupt, SystemExit)):
             raise
         raise ExportError(f"export to {out} failed: {type(e).__name__}: {e}") from e
+    finally:
+        if renderer is not None:
+            renderer.close()
     shutil.rmtree(staging, ignore_errors=True)
     return summary(_dir_size(out))
 
@@ -432,7 +440,8 @@ class _Skip(Exception):
 
 
 def _export_one(
-    path: Path, dataset: _Dataset, only: str, keep_gappy: bool, tolerances: Tolerances
+    path: Path, dataset: _Dataset, only: str, keep_gappy: bool, tolerances: Tolerances,
+    renderer: EpisodeRenderer | None = None,
 ) -> ExportedEpisode:
     """Read, check, resample and write one recording; raises _Skip with the reason to leave it out."""
     with _unreadable_is_skipped():
@@ -446,17 +455,23 @@ def _export_one(
     recipe = _recipe_of(path, metadata)
     if dataset.fps is None:  # no --fps: the first exported recipe's record_fps sets it
         dataset.fps = _check_fps(recipe.rates.record_fps, f"{path}: the recipe's rates.record_fps")
+    try:
+        rendered = renderer.cameras(recipe) if renderer is not None else None  # None: the recorded frames
+    except EpisodeSkip as e:
+        raise _Skip(str(e)) from None
     with _unreadable_is_skipped():
-        cams = sorted(t for t in recorded_topics(path) if t.startswith("/camera/") and t.endswith("/image"))
+        cams = [] if rendered is not None else sorted(
+            t for t in recorded_topics(path) if t.startswith("/camera/") and t.endswith("/image"))
         episode = read_topics(path, [ROBOT_STATE, ROBOT_COMMAND, HAND_COMMAND, OBJECT_STATES, EPISODE_EVENT, *cams])
     try:
-        layout = _layout_of(episode, recipe)
+        layout = _layout_of(episode, recipe) if rendered is None else rendered_layout(recipe, rendered)
         if dataset.layout is not None and layout != dataset.layout:
             raise _Skip(
                 f"its streams differ from the dataset's ({layout.describe()} vs {dataset.layout.describe()}); "
                 "export it to a separate dataset"
             )
-        frames = episode_frames(episode, recipe, layout, dataset.fps, tolerances)
+        frames = episode_frames(episode, recipe, layout if rendered is None else without_cameras(layout),
+                                dataset.fps, tolerances)
         stale = frames.gappy_frames
         if stale and not keep_gappy:
             detail = ", ".join(f"{k} {v}" for k, v in frames.stale_counts().items())
@@ -465,6 +480,8 @@ def _export_one(
         dataset.ensure(layout)
         index = dataset.episodes
         record = episode_record(path, metadata, label, recipe, episode, int(frames.times_ns[0]))
+        if rendered is not None:
+            frames = renderer.frames(frames, episode, recipe, rendered)
         dataset.write(frames, recipe.task or metadata.get("task_sentence", ""))
         dataset.records[index] = record
     except EpisodeSkip as e:
