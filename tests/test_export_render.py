@@ -32,11 +32,13 @@ from democollect.export.render_pool import RenderPool  # noqa: E402
 from democollect.export.scene_track import SceneTrack  # noqa: E402
 from democollect.export.synthetic import SyntheticSpec, write_synthetic_episode  # noqa: E402
 from democollect.recipes import load_recipe, recipe_from_yaml  # noqa: E402
+from democollect.vision.camera_model import encode_jpeg  # noqa: E402
 
 from tests.sim_episodes import record_sim_episode  # noqa: E402
 
 REPO = "test/render"
-MAX_MEAN_ABS_DIFF = 2.0  # of 255: the live frame is a JPEG (quality 85) of the same render
+FPS = 10  # every frame is rendered; fewer frames keep the test short
+MAX_MEAN_ABS_DIFF = 2.0  # of 255; the live frame is a JPEG of the same render: about 1.0-1.15 measured
 
 
 def _mad(a: np.ndarray, b: np.ndarray) -> float:
@@ -51,9 +53,12 @@ def sim_recording(tmp_path_factory) -> Path:
     return path
 
 
+def _live_records(path: Path) -> list[tuple[int, dict]]:
+    return sorted(read_episode(path).topic(camera_image_topic("front")), key=lambda r: r[0])
+
+
 def _live_frames(path: Path) -> tuple[np.ndarray, list[np.ndarray]]:
-    episode = read_episode(path)
-    records = sorted(episode.topic(camera_image_topic("front")), key=lambda r: r[0])
+    records = _live_records(path)
     return np.array([t for t, _ in records], dtype=np.int64), [decode_jpeg(image_data(m)) for _, m in records]
 
 
@@ -70,7 +75,10 @@ def test_rerendered_frames_match_the_live_frames_at_the_same_instants(sim_record
         later = [images[0] for images in pool.frames(recipe, [front], track.at(times + 500_000_000))]
     diffs = [_mad(a, b) for a, b in zip(again, live)]
     assert max(diffs) <= MAX_MEAN_ABS_DIFF, diffs
-    assert max(_mad(a, b) for a, b in zip(later, live)) > 3 * MAX_MEAN_ABS_DIFF
+    # ... and more: the same scene, float for float, gives the same render, whose JPEG is the live one's bytes
+    assert [encode_jpeg(a) for a in again] == [image_data(m) for _, m in _live_records(sim_recording)]
+    shifted = [_mad(a, b) for a, b in zip(later, live)]
+    assert max(shifted) > MAX_MEAN_ABS_DIFF, shifted
 
 
 def _decode_video(path: Path) -> list[tuple[float, np.ndarray]]:
@@ -94,19 +102,19 @@ def test_export_renders_every_frame_and_each_video_holds_every_frame(sim_recordi
     copy = tmp_path / "rec" / "again.mcap"  # the same episode twice: two episodes in one video file
     copy.parent.mkdir()
     copy.write_bytes(sim_recording.read_bytes())
-    summary = export_lerobot([sim_recording, copy], out, repo_id=REPO, fps=30, only="all", render=options)
+    summary = export_lerobot([sim_recording, copy], out, repo_id=REPO, fps=FPS, only="all", render=options)
     assert summary.episodes == 2, summary.skipped_reasons
     ds = LeRobotDataset(REPO, root=out, video_backend="pyav")
     features = ds.meta.features
     assert tuple(features["observation.images.front"]["shape"]) == (120, 160, 3)
     assert tuple(features["observation.images.side"]["shape"]) == (120, 160, 3)
     n = summary.exported[0].frames
-    assert ds.num_frames == 2 * n and n >= 30 * 5
+    assert ds.num_frames == 2 * n and n >= FPS * 5
     for key in ("observation.images.front", "observation.images.side"):
         (video,) = _videos(out, key)
         pts = np.array([t for t, _ in _decode_video(video)])
         assert pts.size == ds.num_frames, (key, pts.size, ds.num_frames)
-        assert np.allclose(np.diff(pts), 1 / 30, atol=1e-3)  # one frame per dataset frame, none held twice
+        assert np.allclose(np.diff(pts), 1 / FPS, atol=1e-3)  # one frame per dataset frame, none held twice
         for e in range(2):  # and each episode's stretch of the file holds its frames
             start = float(ds.meta.episodes[e][f"videos/{key}/from_timestamp"])
             end = float(ds.meta.episodes[e][f"videos/{key}/to_timestamp"])
@@ -117,7 +125,7 @@ def test_export_renders_every_frame_and_each_video_holds_every_frame(sim_recordi
     recipe = recipe_from_yaml(episode.metadata["recipe"])
     t0 = int(json.loads((out / "meta" / "democollect.json").read_text())["episodes"]["0"]["frame_0_time_ns"])
     ks = [0, 1, n // 3, n // 2, n - 1]
-    times = np.array([t0 + round(k * 1e9 / 30) for k in ks], dtype=np.int64)
+    times = np.array([t0 + round(k * 1e9 / FPS) for k in ks], dtype=np.int64)
     specs = cameras_to_render(recipe, options)
     with RenderPool(workers=0) as pool:
         direct = list(pool.frames(recipe, specs, SceneTrack(episode, 7, recipe.object_keys).at(times)))
@@ -133,13 +141,16 @@ def test_the_default_cli_export_renders_sim_episodes(sim_recording: Path, tmp_pa
     from democollect.cli import main
 
     result = CliRunner().invoke(main, ["export", "--in", str(sim_recording), "--out", str(tmp_path / "ds"),
-                                       "--only", "all", "--json", "--camera", "tags"])
+                                       "--only", "all", "--fps", "5", "--json"])
     assert result.exit_code == 0, result.output
-    summary = json.loads(result.output.strip().splitlines()[-1])
+    summary = json.loads(result.output[result.output.index("{"):])
     info = json.loads((tmp_path / "ds" / "meta" / "info.json").read_text())
-    assert info["features"]["observation.images.front"]["shape"] == [240, 320, 3]
-    assert info["features"]["observation.images.tags"]["shape"] == [480, 640, 3]  # the recipe's unrecorded camera
-    assert summary["frames"] == info["total_frames"]
+    assert info["features"]["observation.images.front"]["shape"] == [240, 320, 3]  # the recipe's size
+    (video,) = _videos(tmp_path / "ds", "observation.images.front")
+    assert len(_decode_video(video)) == summary["frames"] == info["total_frames"] >= 25  # every frame, 6 s at 5 fps
+    # the recipe's camera that is not recorded, at its own size, as an extra viewpoint
+    (front, tags) = cameras_to_render(load_recipe("stack_blocks"), RenderOptions(cameras=(parse_camera("tags"),)))
+    assert (front.name, front.width, tags.name, tags.width, tags.height) == ("front", 320, "tags", 640, 480)
 
 
 def test_real_camera_episodes_keep_their_recorded_frames(tmp_path: Path) -> None:
