@@ -109,6 +109,8 @@ def test_export_renders_every_frame_and_each_video_holds_every_frame(sim_recordi
     assert tuple(features["observation.images.front"]["shape"]) == (120, 160, 3)
     assert tuple(features["observation.images.side"]["shape"]) == (120, 160, 3)
     n = summary.exported[0].frames
+    views = json.loads((out / "meta" / "democollect_cameras.json").read_text())["cameras"]
+    assert (views["front"]["width"], views["front"]["height"], views["side"]["position"]) == (160, 120, [0.6, -0.9, 0.5])
     assert ds.num_frames == 2 * n and n >= FPS * 5
     for key in ("observation.images.front", "observation.images.side"):
         (video,) = _videos(out, key)

@@ -33,6 +33,31 @@ def _record(directory: Path, episodes: int, duration_s: float, camera_hz: float)
         write_synthetic_episode(directory / f"episode_{i:03d}.mcap", spec, index=i)
 
 
+def _render_ms_per_frame(recording: Path, fps: int, frames: int = 30) -> float:
+    """Milliseconds one process takes to render one frame of the recipe's cameras (the re-render's own cost)."""
+    import numpy as np
+
+    from democollect.episodes.reader import read_episode
+    from democollect.export.render import cameras_to_render
+    from democollect.export.render_pool import RenderPool
+    from democollect.export.scene_track import SceneTrack
+    from democollect.recipes import recipe_from_yaml
+
+    episode = read_episode(recording)
+    recipe = recipe_from_yaml(episode.metadata["recipe"])
+    start = min(t for t, _ in episode.topic("/robot/state"))
+    scenes = SceneTrack(episode, recipe.robot.n_joints, recipe.object_keys).at(
+        start + np.arange(frames + 1, dtype=np.int64) * round(1e9 / fps))
+    cameras = cameras_to_render(recipe, RenderOptions()) or []
+    with RenderPool(workers=0) as pool:
+        images = pool.frames(recipe, cameras, scenes)
+        next(images)  # builds the workcell
+        t = time.perf_counter()
+        for _ in images:
+            pass
+        return (time.perf_counter() - t) / frames * 1000
+
+
 def _run(recordings: Path, out: Path, fps: int, repeats: int, render: RenderOptions | None = None) -> dict[str, Any]:
     """Export `repeats` times; the fastest run counts (the others met a busy machine)."""
     runs = []
@@ -79,6 +104,7 @@ def bench_export(
         state = _run(base / "state_only", base / "dataset_state_only", fps, repeats)
         video = _run(base / "with_video", base / "dataset_with_video", fps, repeats)
         rendered = _run(base / "with_video", base / "dataset_rendered", fps, repeats, RenderOptions(workers=workers))
+        render_ms = _render_ms_per_frame(base / "with_video" / "episode_000.mcap", fps)
     return {
         "state_only_x_realtime": state["x_realtime"],
         "with_video_x_realtime": video["x_realtime"],
@@ -90,6 +116,8 @@ def bench_export(
         "with_video": video,
         "rendered": rendered,
         "render_workers": workers,
+        # one process rendering alone, same run: the ceiling is render_workers * 1000 / (ms * fps) x real time
+        "render_ms_per_frame": render_ms,
         "episodes": episodes,
         "episode_s": duration_s,
         "fps": fps,

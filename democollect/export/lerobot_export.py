@@ -44,7 +44,13 @@ from democollect.export.episode_frames import (
 )
 from democollect.export.features import ACTION, ENVIRONMENT, STATE, ExportLayout, image_key
 from democollect.export.read import read_topics, recorded_topics
-from democollect.export.render import EpisodeRenderer, RenderOptions, rendered_layout, without_cameras
+from democollect.export.render import (
+    EpisodeRenderer,
+    RenderOptions,
+    rendered_layout,
+    without_cameras,
+    write_render_meta,
+)
 from democollect.export.sidecar import EpisodeRecord, episode_record, write_sidecar
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
 
@@ -403,6 +409,8 @@ def export_lerobot(
                 )
             dataset.finalize()
         write_sidecar(dataset.root, dataset.records)  # inside the staging directory: renamed with it
+        if renderer is not None and renderer.rendered:
+            write_render_meta(dataset.root, renderer.rendered)
         _move_into_place(dataset.root, out)
     except BaseException as e:
         if dataset.ds is not None:

@@ -19,7 +19,9 @@ code, in parallel processes. Which cameras (docs/export.md):
 from __future__ import annotations
 
 import dataclasses
+import json
 import re
+from pathlib import Path
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -36,6 +38,8 @@ from democollect.export.scene_track import NoSceneError, SceneTrack
 from democollect.recipes import CameraSpec, Recipe, SimCameraSpec, camera_kind
 from democollect.robots.registry import backend_entry
 
+RENDER_META_PATH = "meta/democollect_cameras.json"
+RENDER_META_FORMAT = "democollect.cameras/1"
 _SIZE = re.compile(r"^\s*(\d+)\s*[xX]\s*(\d+)\s*$")
 _NAME = re.compile(r"^[A-Za-z0-9_]+$")
 MAX_SIDE = 4096  # as a recipe camera
@@ -191,6 +195,7 @@ class EpisodeRenderer:
         self.options = options
         self._pool: RenderPool | None = None
         self.frames_rendered = 0
+        self.rendered: dict[str, CameraSpec] = {}  # each rendered camera, as first rendered
 
     def cameras(self, recipe: Recipe) -> list[CameraSpec] | None:
         """The cameras to render for an episode of `recipe` (None: keep its recorded frames)."""
@@ -206,6 +211,8 @@ class EpisodeRenderer:
             self._pool = RenderPool(self.options.workers)
         scenes = track.at(frames.times_ns)
         self.frames_rendered += len(scenes)
+        for spec in cameras:
+            self.rendered.setdefault(spec.name, spec)
         return RenderedFrames(frames, [c.name for c in cameras], self._pool.frames(recipe, cameras, scenes))
 
     def close(self) -> None:
@@ -213,3 +220,16 @@ class EpisodeRenderer:
         if self._pool is not None:
             self._pool.close()
             self._pool = None
+
+
+def write_render_meta(root: Path, cameras: dict[str, CameraSpec]) -> Path:
+    """Write `root`/meta/democollect_cameras.json: each re-rendered camera's full spec.
+
+    An evaluation in the sim renders the same views from it (the recipe lacks `--camera`
+    viewpoints and `--image-size`)."""
+    data = {"format": RENDER_META_FORMAT,
+            "cameras": {name: {**spec.model_dump(mode="json"), "rendered": True} for name, spec in cameras.items()}}
+    path = Path(root) / RENDER_META_PATH
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=1) + "\n")
+    return path

@@ -30,5 +30,7 @@ def render(client, spec: CameraSpec) -> np.ndarray:
     _, _, rgba, _, _ = client.getCameraImage(
         spec.width, spec.height, view, proj, renderer=client.ER_TINY_RENDERER, flags=client.ER_NO_SEGMENTATION_MASK
     )
-    return np.asarray(rgba, dtype=np.uint8).reshape(spec.height, spec.width, 4)[:, :, :3].copy()
+    # bytes(): a pybullet built without numpy returns a tuple of ints, which np.asarray converts
+    # ~10x slower (a third of the frame's time); with numpy it is an array, copied as it is
+    return np.frombuffer(bytes(rgba), dtype=np.uint8).reshape(spec.height, spec.width, 4)[:, :, :3].copy()
 
