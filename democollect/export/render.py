@@ -194,7 +194,6 @@ class EpisodeRenderer:
     def __init__(self, options: RenderOptions) -> None:
         self.options = options
         self._pool: RenderPool | None = None
-        self.frames_rendered = 0
         self.rendered: dict[str, CameraSpec] = {}  # each rendered camera, as first rendered
 
     def cameras(self, recipe: Recipe) -> list[CameraSpec] | None:
@@ -210,7 +209,6 @@ class EpisodeRenderer:
         if self._pool is None:
             self._pool = RenderPool(self.options.workers)
         scenes = track.at(frames.times_ns)
-        self.frames_rendered += len(scenes)
         for spec in cameras:
             self.rendered.setdefault(spec.name, spec)
         return RenderedFrames(frames, [c.name for c in cameras], self._pool.frames(recipe, cameras, scenes))

@@ -13,12 +13,12 @@ episode. `workers=0` renders in the calling process (no child processes).
 
 from __future__ import annotations
 
+import multiprocessing as mp
 import os
 from collections import deque
 from collections.abc import Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-import multiprocessing as mp
 from typing import Any
 
 import numpy as np
