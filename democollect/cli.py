@@ -631,6 +631,64 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     _bench_out("bench latency", result, as_json)
 
 
+@bench.command("faults")
+@click.option("--loss", default=0.1, show_default=True, type=click.FloatRange(0.0, 0.9), help="datagrams dropped, each way")
+@click.option("--reorder", default=0.05, show_default=True, type=click.FloatRange(0.0, 0.9),
+              help="datagrams held back so that later ones overtake them")
+@click.option("--duplicate", default=0.05, show_default=True, type=click.FloatRange(0.0, 0.9), help="datagrams sent twice")
+@click.option("--delay-ms", default=2.0, show_default=True, type=click.FloatRange(min=0.0), help="one-way delay")
+@click.option("--jitter-ms", default=4.0, show_default=True, type=click.FloatRange(min=0.0), help="plus uniform 0..jitter")
+@click.option("--reorder-ms", default=30.0, show_default=True, type=click.FloatRange(min=0.0),
+              help="how long a held-back datagram waits")
+@click.option("--outage-every", default=8.0, show_default=True, type=click.FloatRange(min=0.0),
+              help="mean seconds between blackouts of both ways (0: none)")
+@click.option("--outage-ms", default=400.0, show_default=True, type=click.FloatRange(min=0.0), help="each blackout's length")
+@click.option("--episodes", default=10, show_default=True, type=click.IntRange(min=1))
+@click.option("--task", default="stack_blocks", show_default=True)
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--time-limit", type=float, default=None, help="seconds an episode may take (default: the recipe's)")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
+              help="keep the recordings here (default: a temporary folder)")
+@click.option("--json", "as_json", is_flag=True)
+def bench_faults_cmd(loss: float, reorder: float, duplicate: float, delay_ms: float, jitter_ms: float, reorder_ms: float,
+                     outage_every: float, outage_ms: float, episodes: int, task: str, seed: int,
+                     time_limit: float | None, out_dir: str | None, as_json: bool) -> None:
+    """Scripted episodes recorded through a lossy relay (both ways); each file checked for stale goals and jumps."""
+    from democollect.bench.faults_bench import bench_faults
+    from democollect.link.fault_relay import FaultModel
+
+    try:
+        model = FaultModel(loss=loss, reorder=reorder, duplicate=duplicate, delay_s=delay_ms / 1000,
+                           jitter_s=jitter_ms / 1000, reorder_delay_s=reorder_ms / 1000,
+                           outage_every_s=outage_every if outage_ms > 0 else 0.0,
+                           outage_s=outage_ms / 1000 if outage_every > 0 else 0.0)
+        with _working("bench faults", enabled=not as_json):
+            result = bench_faults(model, episodes=episodes, task=task, seed=seed, time_limit_s=time_limit,
+                                  out_dir=Path(out_dir) if out_dir else None)
+    except ValueError as err:
+        raise DemocollectError(str(err)) from None
+    _bench_out("bench faults", result, as_json)
+
+
+@bench.command("fuzz")
+@click.option("--count", default=100_000, show_default=True, type=click.IntRange(min=1), help="datagrams to send")
+@click.option("--rate", "rate_hz", default=4000.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="at most this many a second")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--json", "as_json", is_flag=True)
+def bench_fuzz_cmd(count: int, rate_hz: float, seed: int, as_json: bool) -> None:
+    """Random and mutated datagrams of both protocols at a running station beside a headset: crashes, commands, rate."""
+    try:
+        import hypothesis  # noqa: F401 - the fuzzer's generator
+    except ImportError:
+        raise DemocollectError("bench fuzz needs hypothesis: pip install hypothesis (or democollect[dev])") from None
+    from democollect.bench.fuzz_bench import bench_fuzz
+
+    with _working("bench fuzz", enabled=not as_json):
+        result = bench_fuzz(count=count, seed=seed, rate_hz=rate_hz)
+    _bench_out("bench fuzz", result, as_json)
+
+
 @bench.command("record")
 @click.option("--seconds", default=5.0, show_default=True, type=float)
 @click.option("--json", "as_json", is_flag=True)

@@ -90,6 +90,9 @@ class StationCore:
         self._headset_unknown: list[str] = []
         self._last_buttons = None
         self._session_id: int | None = None
+        self._last_frame: tuple[float, int] | None = None  # (clock time, seq) of the latest frame heard
+        # a transport whose wire has events of its own (a socket lost and reopened) hands them over here
+        self._take_link_events = getattr(transport, "take_link_events", None)
         self._feedback = GoalFeedback()
         self._control_dt = 1.0 / rig.recipe.rates.control_hz
         self._scene_dt = 1.0 / rig.recipe.rates.scene_tick_hz
@@ -197,6 +200,8 @@ class StationCore:
         self.stats.iterations += 1
         frames = self.transport.poll()
         now = self.clock.now()
+        if self._take_link_events is not None:
+            self._record_wire_events()
         if frames:
             self._handle_frames(frames, now)
             self._send_update(now)
@@ -211,7 +216,7 @@ class StationCore:
         t_ns = self.clock.time_ns()
         tap = self._tap
         for frame in frames:
-            self._note_session(frame, t_ns)
+            self._note_session(frame, t_ns, now)
             self._count_presses(frame)
             if not frame.goal_valid:
                 continue  # a hello or lost tracking: answered, never applied; the deadman runs on
@@ -225,6 +230,7 @@ class StationCore:
             decision = self.safety.on_goal(goal, frame.gripper_width, now, frame.seq)
             self._on_decision(decision, frame.seq, frame.sent_ns, t_ns)
         latest = frames[-1]
+        self._last_frame = (now, latest.seq)
         self._headset_known, self._headset_unknown = latest.known_keys, latest.unknown_keys
         hand = self.rig.hand if self.rig.hand is not None else getattr(self.rig.backend, "hand", None)
         bends = hand is not None and latest.finger_bends is not None and self._accepting_goals and not self._paused
@@ -353,8 +359,9 @@ class StationCore:
         peer = self.transport.peer
         return None if peer is None else str(peer)
 
-    def _note_session(self, frame: HeadsetFrame, t_ns: int) -> None:
-        if self._session_id != frame.session_id:
+    def _note_session(self, frame: HeadsetFrame, t_ns: int, now: float) -> None:
+        same_session = self._session_id == frame.session_id
+        if not same_session:
             event = "connected" if self._session_id is None else "session_changed"
             self._session_id = frame.session_id
             self._last_buttons = None
@@ -363,7 +370,25 @@ class StationCore:
             if self._tap is not None:
                 self._tap.link_event(event, self._peer_text(), f"session {frame.session_id}", t_ns)
         if self._link_state != LinkState.LIVE:
-            self._set_link(LinkState.LIVE, t_ns, "goals arriving")
+            self._set_link(LinkState.LIVE, t_ns, self._gap_text(frame, now, same_session))
+
+    def _gap_text(self, frame: HeadsetFrame, now: float, same_session: bool) -> str:
+        """What the recording says as goals arrive again: how long the headset was silent, what was missed."""
+        last = self._last_frame
+        if self._link_state != LinkState.HOLD or last is None:
+            return "goals arriving"
+        text = f"goals arriving again after {now - last[0]:.3f} s silent"
+        if same_session and frame.seq > last[1] + 1:
+            text += f"; {frame.seq - last[1] - 1} frames missed (seq {last[1] + 1}..{frame.seq - 1})"
+        return text
+
+    def _record_wire_events(self) -> None:
+        """The wire's own events (its socket failing, reopened: link/reopening_wire.py), recorded as link events."""
+        events = self._take_link_events()
+        if events and self._tap is not None:
+            t_ns = self.clock.time_ns()
+            for event, detail in events:
+                self._tap.link_event(event, self._peer_text(), detail, t_ns)
 
     def _set_link(self, state: LinkState, t_ns: int, detail: str) -> None:
         if state == self._link_state:

@@ -88,8 +88,14 @@ class OnWire:
 class UdpWire:
     """A bound non-blocking UDP socket."""
 
-    def __init__(self, host: str, port: int, *, broadcast: bool = False, rcvbuf: int = 1 << 20) -> None:
-        """Bind (host, port); OSError as the socket raised it (the endpoint words it)."""
+    def __init__(self, host: str, port: int, *, broadcast: bool = False, rcvbuf: int = 1 << 20,
+                 strict: bool = False) -> None:
+        """Bind (host, port); OSError as the socket raised it (the endpoint words it).
+
+        `strict`: `recv` raises the socket's errors (other than ICMP reports of earlier sends)
+        instead of reading them as "nothing pending", for a wire that reopens a failed
+        socket (link/reopening_wire.py)."""
+        self.strict = strict
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         try:
             self._sock.setblocking(False)
@@ -125,6 +131,8 @@ class UdpWire:
             except (ConnectionResetError, ConnectionRefusedError):
                 continue
             except OSError:
+                if self.strict:
+                    raise
                 return None
 
     def send(self, data: bytes, peer: Address) -> None:

@@ -23,10 +23,11 @@ from collections.abc import Callable
 from typing import Any
 
 from democollect.link.codec import MAGIC, VERSION
-from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
+from democollect.link.datagrams import Address, DatagramWire, OnWire
 from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.openvr_endpoint import OpenVRStationEndpoint
+from democollect.link.reopening_wire import ReopeningUdpWire
 from democollect.link.stats import LinkStats
 
 PROTOCOLS = ("auto", "v1", "openvr")
@@ -104,7 +105,7 @@ class StationLink(OnWire):
             raise ValueError(f"protocol must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
         if wire is None:
             try:
-                wire = UdpWire(host, port, rcvbuf=rcvbuf)
+                wire = ReopeningUdpWire(host, port, rcvbuf=rcvbuf)  # a socket error does not end the link
             except OSError as e:
                 raise LinkBindError.from_os_error(e, host, port) from None
         self._wire = wire
@@ -127,6 +128,11 @@ class StationLink(OnWire):
     def protocol(self) -> str | None:
         """The protocol of the current headset ("v1", "openvr"), None before one is heard (auto)."""
         return self._heard if self._heard is not None else (None if self.requested == "auto" else self.requested)
+
+    @property
+    def wire(self) -> DatagramWire:
+        """The port's datagram wire (a ReopeningUdpWire unless one was given)."""
+        return self._wire
 
     @property
     def endpoint(self) -> StationEndpoint | OpenVRStationEndpoint | None:
@@ -156,6 +162,18 @@ class StationLink(OnWire):
     def send(self, msg: StationUpdate) -> int:
         """Send to the headset in its protocol (0 before one is heard)."""
         return 0 if self._active is None else self._active.send(msg)
+
+    def take_link_events(self) -> list[tuple[str, str]]:
+        """(event, detail) of the wire since the last call: its socket failing and being reopened
+        (link/reopening_wire.py; none for other wires). Each is also said to `on_notice`."""
+        take = getattr(self._wire, "take_events", None)
+        if take is None:
+            return []
+        events = take()
+        self.stats.socket_errors = getattr(self._wire, "errors", 0)
+        for event, detail in events:
+            self._notice(f"link {event.replace('_', ' ')}: {detail}")
+        return events
 
     def wait_readable(self, timeout_s: float) -> bool:
         """Block up to `timeout_s` for input."""

@@ -8,6 +8,7 @@ from typing import Any
 # The cumulative counters recorded on /link/stats (schemas/mcap/democollect.LinkStats.json).
 RECORDED_COUNTERS = (
     "received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete", "sent", "bytes_in", "bytes_out",
+    "foreign", "send_errors", "socket_errors",
 )
 
 
@@ -26,6 +27,7 @@ class LinkStats:
     sent: int = 0  # datagrams sent
     messages_sent: int = 0
     send_errors: int = 0  # sends the OS refused (the message is lost, the endpoint carries on)
+    socket_errors: int = 0  # times the socket failed and was closed to be reopened (link/reopening_wire.py)
     bytes_in: int = 0
     bytes_out: int = 0
     last_receive_time: float | None = None  # endpoint clock (s) when the latest message was delivered

@@ -1,0 +1,223 @@
+"""Bad input for the station's port, from hypothesis: noise, and valid datagrams of both protocols mutated.
+
+`fuzz_datagrams()` is a hypothesis strategy of datagrams (bytes) a hostile or broken
+sender might put on the station's port:
+
+- noise: random bytes, and random bytes behind each protocol's first bytes ("DC" 0x01,
+  "_inventory"), so they get past the sniffing and into each decoder;
+- valid datagrams, as a headset would send them: link v1 HeadsetFrames (whole, and as
+  fragments of a frame cut small), StationUpdates (the wrong direction), and the reference
+  app's text frames (controller and hand-tracking forms), unchanged or mutated;
+- mutations: bit flips, bytes and 4-byte words set to edge values (0, -1, NaN, infinity,
+  huge), truncation, insertion, deletion, duplicated runs, splices of two datagrams; on
+  the v1 header, each field set to an edge value; on the text, lines dropped, repeated or
+  swapped and numbers replaced by words that are not numbers.
+
+Every datagram is a sender of its own (its own v1 session), so none of them belongs to a
+paired or live headset. Needs hypothesis (the `dev` extra). `bench/fuzz_bench.py` sends
+them at a running station over UDP; the tests send fewer.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+
+import numpy as np
+from hypothesis import strategies as st
+
+from democollect.geometry import Pose
+from democollect.link.codec import HEADER, HEADER_SIZE, encode_datagrams
+from democollect.link.messages import Buttons, GoalFeedback, HeadsetFrame, ObjectUpdate, StationUpdate
+from democollect.link.text_codec import AppFrame, encode_headset_text
+
+_F32 = struct.Struct("<f")
+_I32 = struct.Struct("<i")
+EDGE_WORDS = [_F32.pack(x) for x in (math.nan, math.inf, -math.inf, 3.4e38, -3.4e38, 1e-45, 0.0, -1.0, 1e6)] + [
+    _I32.pack(x) for x in (0, -1, 1, 2**31 - 1, -(2**31), 65535, 65536)]
+EDGE_BYTES = [0, 1, 0x7F, 0x80, 0xFE, 0xFF]
+# v1 header fields: (struct index, edge values); see codec.HEADER
+HEADER_FIELDS = {
+    1: [0, 2, 255],  # version
+    2: [0, 1, 2, 3, 255],  # type
+    3: [0, 1, 2**32 - 1],  # session
+    4: [0, 1, 2, 2**31, 2**32 - 1],  # seq
+    5: [0, -1, 2**63 - 1, -(2**63)],  # sent_ns
+    6: [0, 1, 2, 1023, 65535],  # fragment index
+    7: [0, 1, 2, 1024, 1025, 65535],  # fragment count
+    8: [0, 1, 1199, 1200, 65535],  # payload length
+    9: [0, 1, 65535],  # flags
+}
+TEXT_WORDS = ["nan", "inf", "-inf", "1e309", "-1e309", "", "0x1f", "1,2", "(", ")", "\t", "\n", "é", "\x00", "_hand",
+              "_inventory", "9" * 400, "-0", "1e-400"]
+
+
+def _frame(rng: np.random.Generator, keys: int = 0) -> HeadsetFrame:
+    goal = Pose(np.array([0.5, 0.0, 0.35]) + rng.normal(0, 0.05, 3), np.array([1.0, 0.0, 0.0, 0.0]))
+    buttons = Buttons()
+    for name in ("start_stop", "pause", "success", "failure", "discard")[: int(rng.integers(0, 3))]:
+        buttons = buttons.press(name)
+    frame = HeadsetFrame(goal_pose=goal, gripper_width=float(rng.uniform(0, 0.08)), controller_pose=goal, buttons=buttons,
+                         known_keys=[f"block_{i}" for i in range(keys)], unknown_keys=["block_x"] if keys else [],
+                         finger_bends=rng.uniform(0, 1, 5) if rng.random() < 0.3 else None)
+    frame.session_id, frame.seq, frame.sent_ns = int(rng.integers(1, 2**32)), int(rng.integers(1, 1000)), 1
+    return frame
+
+
+def seed_datagrams(seed: int = 0) -> list[bytes]:
+    """Valid datagrams of both protocols, as a headset (or a station) would send them."""
+    rng = np.random.default_rng(seed)
+    out: list[bytes] = []
+    for i in range(12):
+        out += encode_datagrams(_frame(rng, keys=i % 3))
+    for _ in range(3):  # a frame cut into fragments
+        out += encode_datagrams(_frame(rng, keys=40), max_payload=200)
+    update = StationUpdate(hand_pose=Pose(np.array([0.5, 0.0, 0.3])), gripper_width=0.04, goal=GoalFeedback(),
+                           objects=[ObjectUpdate(f"block_{i}", Pose(np.array([0.5, 0.1 * i, 0.02]))) for i in range(3)])
+    update.session_id, update.seq, update.sent_ns = 7, 1, 1
+    out += encode_datagrams(update)
+    for i in range(8):
+        goal = Pose(np.array([0.5, 0.0, 0.3]) + rng.normal(0, 0.05, 3))
+        app = AppFrame(goal, [f"block_{j}" for j in range(i % 3)], ["block_9"] if i % 2 else [])
+        if i % 3 == 2:
+            app.finger_angles = rng.uniform(0.5, 3.0, 5)
+        elif i % 3 == 1:
+            app.half_width = float(rng.uniform(0, 0.04))
+        out.append(encode_headset_text(app))
+    return out
+
+
+@st.composite
+def _byte_mutation(draw: st.DrawFn, data: bytearray, seeds: list[bytes]) -> bytearray:
+    n = len(data)
+    op = draw(st.integers(0, 9))
+    at = draw(st.integers(0, max(n - 1, 0)))
+    if op == 0 and n:  # flip a bit
+        data[at] ^= 1 << draw(st.integers(0, 7))
+    elif op == 1 and n:  # an edge byte
+        data[at] = draw(st.sampled_from(EDGE_BYTES))
+    elif op == 2 and n >= 4:  # an edge word (float32 or int32)
+        at = min(at, n - 4)
+        data[at:at + 4] = draw(st.sampled_from(EDGE_WORDS))
+    elif op == 3:  # truncate
+        del data[at:]
+    elif op == 4:  # insert bytes
+        data[at:at] = draw(st.binary(min_size=1, max_size=64))
+    elif op == 5 and n:  # delete a run
+        del data[at:at + draw(st.integers(1, 64))]
+    elif op == 6 and n:  # repeat a run
+        run = data[at:at + draw(st.integers(1, 64))]
+        data[at:at] = run * draw(st.integers(1, 8))
+    elif op == 7:  # splice with another datagram
+        other = draw(st.sampled_from(seeds))
+        data[at:] = other[draw(st.integers(0, max(len(other) - 1, 0))):]
+    elif op == 8 and n >= HEADER_SIZE and data[:2] == b"DC":  # a v1 header field to an edge value
+        fields = list(HEADER.unpack_from(bytes(data)))
+        index = draw(st.sampled_from(sorted(HEADER_FIELDS)))
+        fields[index] = draw(st.sampled_from(HEADER_FIELDS[index]))
+        data[:HEADER_SIZE] = HEADER.pack(*fields)
+    elif op == 9 and data[:10] == b"_inventory":  # the text protocol's lines and numbers
+        data[:] = draw(_text_mutation(bytes(data)))
+    else:  # append noise
+        data += draw(st.binary(min_size=1, max_size=32))
+    return data
+
+
+@st.composite
+def _text_mutation(draw: st.DrawFn, text: bytes) -> bytes:
+    lines = text.split(b"\n")
+    op = draw(st.integers(0, 3))
+    i = draw(st.integers(0, len(lines) - 1))
+    if op == 0:
+        del lines[i]
+    elif op == 1:
+        lines.insert(i, lines[i])
+    elif op == 2:
+        j = draw(st.integers(0, len(lines) - 1))
+        lines[i], lines[j] = lines[j], lines[i]
+    else:  # a number (or any token) replaced by something that is not one
+        tokens = lines[i].replace(b"\t", b" \t ").replace(b",", b" , ").split(b" ")
+        if tokens:
+            k = draw(st.integers(0, len(tokens) - 1))
+            tokens[k] = draw(st.sampled_from(TEXT_WORDS)).encode("utf-8")
+        lines[i] = b"".join(tokens)
+    return b"\n".join(lines)
+
+
+@st.composite
+def _mutated(draw: st.DrawFn, seeds: list[bytes]) -> bytes:
+    data = bytearray(draw(st.sampled_from(seeds)))
+    for _ in range(draw(st.integers(0, 4))):  # 0: the valid datagram as it is
+        data = draw(_byte_mutation(data, seeds))
+    return bytes(data[:65507])
+
+
+def fuzz_datagrams(seed: int = 0) -> st.SearchStrategy[bytes]:
+    """Datagrams for the station's port: mostly mutated valid ones, some noise (see the module docstring)."""
+    seeds = seed_datagrams(seed)
+    noise = st.one_of(
+        st.binary(max_size=1500),
+        st.binary(max_size=400).map(lambda b: b"DC\x01" + b),
+        st.binary(max_size=400).map(lambda b: b"_inventory" + b),
+    )
+    return st.one_of(noise, _mutated(seeds), _mutated(seeds), _mutated(seeds))
+
+
+def kind_of(datagram: bytes) -> str:
+    """Which protocol a datagram starts like: "v1", "openvr" or "other"."""
+    if datagram.startswith(b"DC\x01"):
+        return "v1"
+    if datagram.startswith(b"_inventory"):
+        return "openvr"
+    return "other"
+
+
+def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: float = 4000.0,
+              sources: int = 4) -> dict[str, object]:
+    """Send `count` datagrams of `fuzz_datagrams(seed)` to `station` over UDP, at most `rate_hz` a second,
+    from `sources` sockets of their own; {"datagrams", "by_kind", "seconds", "send_errors"}.
+
+    Hypothesis generates them (its generate phase only: nothing here can fail an example,
+    the station is checked from its own counters).
+    """
+    import socket
+    import time
+
+    from hypothesis import HealthCheck, Phase, given, settings
+    from hypothesis import seed as hypothesis_seed
+
+    socks = []
+    for _ in range(max(1, sources)):
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind(("127.0.0.1", 0))
+        socks.append(s)
+    by_kind = {"v1": 0, "openvr": 0, "other": 0}
+    sent = errors = 0
+    strategy = fuzz_datagrams(seed)
+    start = time.monotonic()
+
+    def send(datagram: bytes) -> None:
+        nonlocal sent, errors
+        if sent >= count:
+            return
+        try:
+            socks[sent % len(socks)].sendto(datagram, station)
+        except OSError:
+            errors += 1  # e.g. a datagram larger than the socket's send buffer
+        sent += 1
+        by_kind[kind_of(datagram)] += 1
+        ahead = sent / rate_hz - (time.monotonic() - start)
+        if ahead > 0.002:
+            time.sleep(ahead)
+
+    try:
+        round_ = 0
+        while sent < count:  # hypothesis may end a run early when it thinks it has seen enough
+            run = settings(max_examples=count - sent, database=None, deadline=None, phases=[Phase.generate],
+                           suppress_health_check=list(HealthCheck))(hypothesis_seed(seed + round_)(given(strategy)(send)))
+            run()
+            round_ += 1
+    finally:
+        for s in socks:
+            s.close()
+    return {"datagrams": sent, "by_kind": by_kind, "seconds": time.monotonic() - start, "send_errors": errors}
