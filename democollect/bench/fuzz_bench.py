@@ -84,25 +84,30 @@ class SenderTap:
         """Not used."""
 
 
-def _fuzz_child(station: tuple[str, int], count: int, seed: int, rate_hz: float, out: Any) -> None:
+def _fuzz_child(station: tuple[str, int], count: int, seed: int, rate_hz: float, engine: str, out: Any) -> None:
     from democollect.link.fuzz import send_fuzz
 
     try:
-        out.put(send_fuzz(station, count, seed=seed, rate_hz=rate_hz))
+        out.put(send_fuzz(station, count, seed=seed, rate_hz=rate_hz, engine=engine))
     except Exception:  # noqa: BLE001 - said to the parent, which reports it
         out.put({"error": traceback.format_exc()})
 
 
 def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, objects: int = 4,
-               station_options: dict[str, Any] | None = None,
+               protocol: str = "v1", engine: str = "random", station_options: dict[str, Any] | None = None,
                headset_options: dict[str, Any] | None = None) -> dict[str, Any]:
     """Fuzz a running station with `count` datagrams (at most `rate_hz` a second); the figures above.
 
-    `station_options` go to `session.open_station` and `headset_options` to the
-    SimulatedHeadset, so the same run checks a paired and an insecure station.
+    `protocol`: what the real headset speaks ("v1", or "openvr": then the station's text
+    decoder reads every datagram first). `engine`: link.fuzz.send_fuzz's. `station_options`
+    go to `session.open_station` and `headset_options` to the SimulatedHeadset, so the same
+    run checks a paired and an insecure station.
     """
     if count < 1:
         raise ValueError(f"--count must be >= 1, got {count}")
+    if protocol not in ("v1", "openvr"):
+        raise ValueError(f"--protocol must be v1 or openvr, not {protocol!r}")
+    headset_options = {"protocol": protocol, **(headset_options or {})}
     from democollect.session import open_station
 
     recipe = recipe_with_objects(objects)
@@ -123,13 +128,13 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, obj
         deadline = time.monotonic() + 30.0
         while link.peer_session is None and time.monotonic() < deadline:  # the headset is live before fuzzing
             step(time.monotonic() + 0.05)
-        tap = SenderTap(headset.session_id)
+        tap = SenderTap(link.peer_session)  # the headset's session as the station adopted it
         station.begin_recording(tap)
         for _ in range(45):  # half a second of the headset alone
             step(time.monotonic() + 0.011)
         before = link.copy()
         out = ctx.Queue()
-        fuzzer = ctx.Process(target=_fuzz_child, args=(("127.0.0.1", port), count, seed, rate_hz, out),
+        fuzzer = ctx.Process(target=_fuzz_child, args=(("127.0.0.1", port), count, seed, rate_hz, engine, out),
                              name="fuzzer", daemon=True)
         t0_ns = time.monotonic_ns()
         fuzzer.start()
@@ -161,6 +166,8 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, obj
     fuzz_received = received - max(headset_received, 0)
     return {
         "datagrams": fuzz["datagrams"],
+        "protocol": protocol,
+        "engine": engine,
         "by_kind": fuzz["by_kind"],
         "fuzz_seconds": fuzz["seconds"],
         "crashes": len(crashes),

@@ -14,14 +14,20 @@ sender might put on the station's port:
   swapped and numbers replaced by words that are not numbers.
 
 Every datagram is a sender of its own (its own v1 session), so none of them belongs to a
-paired or live headset. Needs hypothesis (the `dev` extra). `bench/fuzz_bench.py` sends
-them at a running station over UDP; the tests send fewer.
+paired or live headset. The choices come from hypothesis (`fuzz_datagrams`, a strategy:
+generated, and shrunk when a test fails) or, for the benchmark's 100 000, from a seeded
+PRNG running the same operators (`random_datagrams`: hypothesis's engine spends about
+10 ms on each of these, the PRNG 0.06 ms). Needs hypothesis (the `dev` extra).
+`bench/fuzz_bench.py` sends them at a running station over UDP; the tests send fewer.
 """
 
 from __future__ import annotations
 
 import math
+import random
 import struct
+from collections.abc import Iterator, Sequence
+from typing import Any, Protocol
 
 import numpy as np
 from hypothesis import strategies as st
@@ -29,7 +35,7 @@ from hypothesis import strategies as st
 from democollect.geometry import Pose
 from democollect.link.codec import HEADER, HEADER_SIZE, encode_datagrams
 from democollect.link.messages import Buttons, GoalFeedback, HeadsetFrame, ObjectUpdate, StationUpdate
-from democollect.link.text_codec import AppFrame, encode_headset_text
+from democollect.link.text_codec import MAX_DATAGRAM, AppFrame, encode_headset_text
 
 _F32 = struct.Struct("<f")
 _I32 = struct.Struct("<i")
@@ -48,6 +54,7 @@ HEADER_FIELDS = {
     8: [0, 1, 1199, 1200, 65535],  # payload length
     9: [0, 1, 65535],  # flags
 }
+HEADER_FIELD_INDICES = sorted(HEADER_FIELDS)
 TEXT_WORDS = ["nan", "inf", "-inf", "1e309", "-1e309", "", "0x1f", "1,2", "(", ")", "\t", "\n", "é", "\x00", "_hand",
               "_inventory", "9" * 400, "-0", "1e-400"]
 
@@ -87,80 +94,139 @@ def seed_datagrams(seed: int = 0) -> list[bytes]:
     return out
 
 
-@st.composite
-def _byte_mutation(draw: st.DrawFn, data: bytearray, seeds: list[bytes]) -> bytearray:
+class Choices(Protocol):
+    """Where a fuzzer's choices come from: hypothesis's draws (`HypothesisChoices`) or a seeded PRNG (`RandomChoices`)."""
+
+    def integer(self, lo: int, hi: int) -> int:
+        """An integer in lo..hi."""
+
+    def pick(self, options: Sequence[Any]) -> Any:
+        """One of `options`."""
+
+    def blob(self, lo: int, hi: int) -> bytes:
+        """Random bytes, lo..hi of them."""
+
+
+class HypothesisChoices:
+    """Choices drawn by hypothesis (inside an `st.composite`): generated and shrunk by its engine."""
+
+    def __init__(self, draw: st.DrawFn) -> None:
+        self._draw = draw
+
+    def integer(self, lo: int, hi: int) -> int:
+        """st.integers."""
+        return self._draw(st.integers(lo, hi))
+
+    def pick(self, options: Sequence[Any]) -> Any:
+        """st.sampled_from."""
+        return self._draw(st.sampled_from(options))
+
+    def blob(self, lo: int, hi: int) -> bytes:
+        """st.binary."""
+        return self._draw(st.binary(min_size=lo, max_size=hi))
+
+
+class RandomChoices:
+    """Choices from a seeded random.Random: the same operators as hypothesis's, a hundred times faster
+    (hypothesis spends some 10 ms on each of these datagrams; a run of 100 000 needs them fast)."""
+
+    def __init__(self, seed: int) -> None:
+        self._rng = random.Random(seed)
+
+    def integer(self, lo: int, hi: int) -> int:
+        """Uniform in lo..hi."""
+        return self._rng.randint(lo, hi)
+
+    def pick(self, options: Sequence[Any]) -> Any:
+        """Uniform among `options`."""
+        return options[self._rng.randrange(len(options))]
+
+    def blob(self, lo: int, hi: int) -> bytes:
+        """Uniform length, uniform bytes."""
+        return self._rng.randbytes(self._rng.randint(lo, hi))
+
+
+def mutate(data: bytearray, seeds: Sequence[bytes], c: Choices) -> bytearray:
+    """One mutation of `data` (in place; also returned)."""
     n = len(data)
-    op = draw(st.integers(0, 9))
-    at = draw(st.integers(0, max(n - 1, 0)))
+    op = c.integer(0, 9)
+    at = c.integer(0, max(n - 1, 0))
     if op == 0 and n:  # flip a bit
-        data[at] ^= 1 << draw(st.integers(0, 7))
+        data[at] ^= 1 << c.integer(0, 7)
     elif op == 1 and n:  # an edge byte
-        data[at] = draw(st.sampled_from(EDGE_BYTES))
+        data[at] = c.pick(EDGE_BYTES)
     elif op == 2 and n >= 4:  # an edge word (float32 or int32)
         at = min(at, n - 4)
-        data[at:at + 4] = draw(st.sampled_from(EDGE_WORDS))
+        data[at:at + 4] = c.pick(EDGE_WORDS)
     elif op == 3:  # truncate
         del data[at:]
     elif op == 4:  # insert bytes
-        data[at:at] = draw(st.binary(min_size=1, max_size=64))
+        data[at:at] = c.blob(1, 64)
     elif op == 5 and n:  # delete a run
-        del data[at:at + draw(st.integers(1, 64))]
+        del data[at:at + c.integer(1, 64)]
     elif op == 6 and n:  # repeat a run
-        run = data[at:at + draw(st.integers(1, 64))]
-        data[at:at] = run * draw(st.integers(1, 8))
+        run = data[at:at + c.integer(1, 64)]
+        data[at:at] = run * c.integer(1, 8)
     elif op == 7:  # splice with another datagram
-        other = draw(st.sampled_from(seeds))
-        data[at:] = other[draw(st.integers(0, max(len(other) - 1, 0))):]
+        other = c.pick(seeds)
+        data[at:] = other[c.integer(0, max(len(other) - 1, 0)):]
     elif op == 8 and n >= HEADER_SIZE and data[:2] == b"DC":  # a v1 header field to an edge value
         fields = list(HEADER.unpack_from(bytes(data)))
-        index = draw(st.sampled_from(sorted(HEADER_FIELDS)))
-        fields[index] = draw(st.sampled_from(HEADER_FIELDS[index]))
+        index = c.pick(HEADER_FIELD_INDICES)
+        fields[index] = c.pick(HEADER_FIELDS[index])
         data[:HEADER_SIZE] = HEADER.pack(*fields)
     elif op == 9 and data[:10] == b"_inventory":  # the text protocol's lines and numbers
-        data[:] = draw(_text_mutation(bytes(data)))
+        data[:] = mutate_text(bytes(data), c)
     else:  # append noise
-        data += draw(st.binary(min_size=1, max_size=32))
+        data += c.blob(1, 32)
     return data
 
 
-@st.composite
-def _text_mutation(draw: st.DrawFn, text: bytes) -> bytes:
+def mutate_text(text: bytes, c: Choices) -> bytes:
+    """One line-level mutation of a text-protocol message."""
     lines = text.split(b"\n")
-    op = draw(st.integers(0, 3))
-    i = draw(st.integers(0, len(lines) - 1))
+    op = c.integer(0, 3)
+    i = c.integer(0, len(lines) - 1)
     if op == 0:
         del lines[i]
     elif op == 1:
         lines.insert(i, lines[i])
     elif op == 2:
-        j = draw(st.integers(0, len(lines) - 1))
+        j = c.integer(0, len(lines) - 1)
         lines[i], lines[j] = lines[j], lines[i]
     else:  # a number (or any token) replaced by something that is not one
         tokens = lines[i].replace(b"\t", b" \t ").replace(b",", b" , ").split(b" ")
-        if tokens:
-            k = draw(st.integers(0, len(tokens) - 1))
-            tokens[k] = draw(st.sampled_from(TEXT_WORDS)).encode("utf-8")
+        tokens[c.integer(0, len(tokens) - 1)] = c.pick(TEXT_WORDS).encode("utf-8")
         lines[i] = b"".join(tokens)
     return b"\n".join(lines)
 
 
-@st.composite
-def _mutated(draw: st.DrawFn, seeds: list[bytes]) -> bytes:
-    data = bytearray(draw(st.sampled_from(seeds)))
-    for _ in range(draw(st.integers(0, 4))):  # 0: the valid datagram as it is
-        data = draw(_byte_mutation(data, seeds))
-    return bytes(data[:65507])
+def one_datagram(seeds: Sequence[bytes], c: Choices) -> bytes:
+    """Noise (3 times in 8) or a valid datagram with 0..4 mutations."""
+    kind = c.integer(0, 7)
+    if kind == 0:
+        return c.blob(0, 1500)
+    if kind == 1:
+        return b"DC\x01" + c.blob(0, 400)  # past the sniffing, into the v1 decoder
+    if kind == 2:
+        return b"_inventory" + c.blob(0, 400)  # ... and into the text decoder
+    data = bytearray(c.pick(seeds))
+    for _ in range(c.integer(0, 4)):  # 0: the valid datagram as it is
+        data = mutate(data, seeds, c)
+    return bytes(data[:MAX_DATAGRAM])
 
 
 def fuzz_datagrams(seed: int = 0) -> st.SearchStrategy[bytes]:
-    """Datagrams for the station's port: mostly mutated valid ones, some noise (see the module docstring)."""
+    """The hypothesis strategy of fuzz datagrams (see the module docstring)."""
     seeds = seed_datagrams(seed)
-    noise = st.one_of(
-        st.binary(max_size=1500),
-        st.binary(max_size=400).map(lambda b: b"DC\x01" + b),
-        st.binary(max_size=400).map(lambda b: b"_inventory" + b),
-    )
-    return st.one_of(noise, _mutated(seeds), _mutated(seeds), _mutated(seeds))
+    return st.composite(lambda draw: one_datagram(seeds, HypothesisChoices(draw)))()
+
+
+def random_datagrams(seed: int = 0) -> Iterator[bytes]:
+    """The same datagrams from a seeded PRNG, endlessly (the benchmark's bulk)."""
+    seeds, c = seed_datagrams(seed), RandomChoices(seed)
+    while True:
+        yield one_datagram(seeds, c)
 
 
 def kind_of(datagram: bytes) -> str:
@@ -173,19 +239,19 @@ def kind_of(datagram: bytes) -> str:
 
 
 def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: float = 4000.0,
-              sources: int = 4) -> dict[str, object]:
-    """Send `count` datagrams of `fuzz_datagrams(seed)` to `station` over UDP, at most `rate_hz` a second,
-    from `sources` sockets of their own; {"datagrams", "by_kind", "seconds", "send_errors"}.
+              sources: int = 4, engine: str = "random") -> dict[str, Any]:
+    """Send `count` fuzz datagrams to `station` over UDP, at most `rate_hz` a second, from `sources`
+    sockets of their own; {"datagrams", "by_kind", "engine", "seconds", "send_errors"}.
 
-    Hypothesis generates them (its generate phase only: nothing here can fail an example,
-    the station is checked from its own counters).
+    `engine` "hypothesis": hypothesis's engine draws each one (`fuzz_datagrams`; its generate
+    phase only: nothing here fails an example, the station is judged by its own counters);
+    "random": the same operators from a seeded PRNG (`random_datagrams`), for large counts.
     """
     import socket
     import time
 
-    from hypothesis import HealthCheck, Phase, given, settings
-    from hypothesis import seed as hypothesis_seed
-
+    if engine not in ("random", "hypothesis"):
+        raise ValueError(f"engine must be random or hypothesis, not {engine!r}")
     socks = []
     for _ in range(max(1, sources)):
         s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -193,7 +259,6 @@ def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: floa
         socks.append(s)
     by_kind = {"v1": 0, "openvr": 0, "other": 0}
     sent = errors = 0
-    strategy = fuzz_datagrams(seed)
     start = time.monotonic()
 
     def send(datagram: bytes) -> None:
@@ -211,13 +276,27 @@ def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: floa
             time.sleep(ahead)
 
     try:
-        round_ = 0
-        while sent < count:  # hypothesis may end a run early when it thinks it has seen enough
-            run = settings(max_examples=count - sent, database=None, deadline=None, phases=[Phase.generate],
-                           suppress_health_check=list(HealthCheck))(hypothesis_seed(seed + round_)(given(strategy)(send)))
-            run()
-            round_ += 1
+        if engine == "random":
+            source = random_datagrams(seed)
+            while sent < count:
+                send(next(source))
+        else:
+            _send_with_hypothesis(send, lambda: sent < count, count, seed)
     finally:
         for s in socks:
             s.close()
-    return {"datagrams": sent, "by_kind": by_kind, "seconds": time.monotonic() - start, "send_errors": errors}
+    return {"datagrams": sent, "by_kind": by_kind, "engine": engine, "seconds": time.monotonic() - start,
+            "send_errors": errors}
+
+
+def _send_with_hypothesis(send: Any, more: Any, count: int, seed: int) -> None:
+    from hypothesis import HealthCheck, Phase, given, settings
+    from hypothesis import seed as hypothesis_seed
+
+    strategy = fuzz_datagrams(seed)
+    round_ = 0
+    while more():  # hypothesis may end a run early when it has seen enough of a space
+        run = settings(max_examples=count, database=None, deadline=None, phases=[Phase.generate],
+                       suppress_health_check=list(HealthCheck))(hypothesis_seed(seed + round_)(given(strategy)(send)))
+        run()
+        round_ += 1
