@@ -24,6 +24,7 @@ from mcap.writer import Writer
 
 from democollect.episodes import channels as ch
 from democollect.episodes.recorder import Recorder
+from democollect.link.stats import RECORDED_COUNTERS
 from democollect.recipes import RECIPES_DIR
 
 _SCRIPT = Path(sys.executable).with_name("democollect")
@@ -69,8 +70,7 @@ def _tree_digest(root: Path) -> dict[str, str]:
 
 
 def _stats(i: int) -> dict:
-    return dict.fromkeys(["received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete",
-                          "sent", "bytes_in", "bytes_out"], i)
+    return dict.fromkeys(RECORDED_COUNTERS, i)
 
 
 def _make_inputs(root: Path) -> dict[str, Path]:

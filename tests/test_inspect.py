@@ -15,6 +15,7 @@ from democollect.episodes.inspect import inspect_dir, inspect_file, inspect_path
 from democollect.episodes.reader import NotRecordingError, read_episode
 from democollect.episodes.recorder import Recorder
 from democollect.episodes.recover import recover
+from democollect.link.stats import RECORDED_COUNTERS
 
 T0 = 1_700_000_000_000_000_000
 MS = 1_000_000
@@ -28,8 +29,7 @@ def _goal(seq: int) -> dict:
 
 
 def _stats(i: int) -> dict:
-    return dict.fromkeys(["received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete",
-                          "sent", "bytes_in", "bytes_out"], i)
+    return dict.fromkeys(RECORDED_COUNTERS, i)
 
 
 def record(path: Path, label: str | None, task: str = "stack_blocks", close: bool = True) -> Recorder:

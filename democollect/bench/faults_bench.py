@@ -71,6 +71,7 @@ def _run(model: FaultModel, episodes: int, recipe: Recipe, seed: int, out_dir: P
         "stale_goals_recorded": sum(c.stale_goals_recorded for c in checks),
         "steps_over_limit": sum(c.steps_over_limit for c in checks),
         "max_step_ratio": max((c.max_step_ratio for c in checks), default=0.0),
+        "max_speed_ratio": max((c.max_speed_ratio for c in checks), default=0.0),
         "max_step_m": max((c.max_step_m for c in checks), default=0.0),
         "holds": sum(c.holds for c in checks),
         "resumes": sum(c.resumes for c in checks),

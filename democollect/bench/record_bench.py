@@ -20,6 +20,7 @@ import numpy as np
 from democollect.episodes import channels as ch
 from democollect.episodes import foxglove as fox
 from democollect.episodes.recorder import Recorder
+from democollect.link.stats import RECORDED_COUNTERS
 
 CONTROL_HZ = 90.0
 N_OBJECTS = 4
@@ -102,9 +103,7 @@ def sample_tick(i: int, t_ns: int, rng: np.random.Generator | None = None) -> li
     if i % 9 == 0:
         out.append((ch.camera_image_topic("front"), fox.compressed_image(t_ns, fox.camera_frame("front"), rng.bytes(JPEG_BYTES))))
     if i % 90 == 0:
-        stats = dict.fromkeys(
-            ["received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete", "sent", "bytes_in", "bytes_out"], i
-        )
+        stats = dict.fromkeys(RECORDED_COUNTERS, i)
         out.append((ch.LINK_STATS, stats))
     return out
 

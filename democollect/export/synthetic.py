@@ -31,6 +31,7 @@ from democollect.episodes.channels import (
 from democollect.episodes.foxglove import compressed_image
 from democollect.episodes.recorder import Recorder
 from democollect.geometry import Pose, normalize_quat, quat_from_axis_angle, quat_multiply
+from democollect.link.stats import RECORDED_COUNTERS
 from democollect.recipes import Recipe, load_recipe
 
 T0_NS = 1_700_000_000_000_000_000  # a realistic wall-clock epoch (ns)
@@ -284,9 +285,8 @@ def write_synthetic_episode(
         events.append((ns(spec.pause[1]), -1, EPISODE_EVENT, {"event": "resume", "index": index, "label": None, "reason": "operator"}))
     events.append((stop_ns, 9, EPISODE_EVENT, {"event": "stop", "index": index, "label": spec.label, "reason": "operator"}))
     for s in range(int(d) + 1):
-        stats = {k: 90 * s for k in ("received", "accepted", "sent")} | {
-            k: 0 for k in ("stale", "duplicate", "malformed", "fragments_incomplete")
-        } | {"bytes_in": 200 * 90 * s, "bytes_out": 300 * 30 * s}
+        stats = dict.fromkeys(RECORDED_COUNTERS, 0) | {k: 90 * s for k in ("received", "accepted", "sent")} | {
+            "bytes_in": 200 * 90 * s, "bytes_out": 300 * 30 * s}
         events.append((ns(float(s)), 5, LINK_STATS, stats))
     events.sort(key=lambda e: (e[0], e[1]))
 
