@@ -41,6 +41,10 @@ class Transport(Protocol):
     def close(self) -> None:
         """Release it."""
 
+    # Optional: `take_link_events() -> list[tuple[str, str]]`, the wire's own (event, detail)
+    # since the last call (its socket failing and reopened, link/station_link.py); the core
+    # records each on /link/event.
+
 
 class NoHeadset:
     """A transport with no headset on it: a replay, or a station run headless. Never readable."""

@@ -100,6 +100,7 @@ class ScriptedOperator:
         self._phase_t = 0.0
         self._arrived_t: float | None = None
         self._lag_since: float | None = None
+        self._restarted_after_end = False  # the current move was restarted once after it ended
         self._noise_scale = 1.0
         self._last_t: float | None = None
         self._width_ref = (0.0, 0.0)
@@ -295,6 +296,7 @@ class ScriptedOperator:
         self._segment_end_phase = tag
         self._arrived_t = None
         self._lag_since = None
+        self._restarted_after_end = False
 
     def _arrived(self, obs: OperatorObservation, t: float, tol: float) -> bool:
         """The move is over and the hand is there (or has had SETTLE_TIMEOUT to get there)."""
@@ -307,12 +309,19 @@ class ScriptedOperator:
         return close or t - self._arrived_t >= SETTLE_TIMEOUT
 
     def _watch_lag(self, obs: OperatorObservation, t: float) -> None:
-        """Restart the move from the real hand when the robot stopped following (refused goals)."""
+        """Restart the move from the real hand when the robot stopped following (refused goals).
+
+        During a move that is when the hand lags LAG_RESTART behind; once the move is over,
+        when it is still more than REENGAGE from where the move ended (the robot held while
+        the hand went on: a lost link, a jump), once per move - as a person brings the
+        controller back to the gripper they see stopped.
+        """
         seg = self._segment
-        if seg is None or seg.finished(t):
+        finished = seg is None or seg.finished(t)
+        if seg is None or (finished and self._restarted_after_end):
             self._lag_since = None
             return
-        if obs.ee_pose.distance(self._nominal) <= LAG_RESTART:
+        if obs.ee_pose.distance(self._nominal) <= (REENGAGE if finished else LAG_RESTART):
             self._lag_since = None
             return
         if self._lag_since is None:
@@ -323,6 +332,8 @@ class ScriptedOperator:
             self._segment = Segment(start, seg.end, t, duration)
             self._nominal = self._segment.at(t)
             self._lag_since = None
+            self._arrived_t = None
+            self._restarted_after_end = self._restarted_after_end or finished
 
     def _with_tremor(self, pose: Pose, t: float) -> Pose:
         careful = self.phase in ("descend", "close", "lower", "release")
