@@ -674,9 +674,13 @@ def bench_faults_cmd(loss: float, reorder: float, duplicate: float, delay_ms: fl
 @click.option("--count", default=100_000, show_default=True, type=click.IntRange(min=1), help="datagrams to send")
 @click.option("--rate", "rate_hz", default=4000.0, show_default=True, type=click.FloatRange(min=1.0),
               help="at most this many a second")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="what the real headset speaks (openvr: the station's text decoder reads every datagram)")
+@click.option("--engine", type=click.Choice(["random", "hypothesis"]), default="random", show_default=True,
+              help="who makes the datagrams: the mutations on a seeded PRNG, or hypothesis's engine (~10 ms each)")
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--json", "as_json", is_flag=True)
-def bench_fuzz_cmd(count: int, rate_hz: float, seed: int, as_json: bool) -> None:
+def bench_fuzz_cmd(count: int, rate_hz: float, protocol: str, engine: str, seed: int, as_json: bool) -> None:
     """Random and mutated datagrams of both protocols at a running station beside a headset: crashes, commands, rate."""
     try:
         import hypothesis  # noqa: F401 - the fuzzer's generator
@@ -685,7 +689,7 @@ def bench_fuzz_cmd(count: int, rate_hz: float, seed: int, as_json: bool) -> None
     from democollect.bench.fuzz_bench import bench_fuzz
 
     with _working("bench fuzz", enabled=not as_json):
-        result = bench_fuzz(count=count, seed=seed, rate_hz=rate_hz)
+        result = bench_fuzz(count=count, seed=seed, rate_hz=rate_hz, protocol=protocol, engine=engine)
     _bench_out("bench fuzz", result, as_json)
 
 

@@ -26,7 +26,7 @@ import traceback
 from typing import Any
 
 from democollect.bench.headset_child import HeadsetProcess
-from democollect.bench.latency_bench import rate_figures, recipe_with_objects
+from democollect.bench.latency_bench import rate_comparison, recipe_with_objects
 from democollect.core.station import APPLIED_OUTCOMES
 from democollect.core.tap import RecordingStart, RobotSample
 from democollect.geometry import Pose
@@ -136,7 +136,6 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, obj
         out = ctx.Queue()
         fuzzer = ctx.Process(target=_fuzz_child, args=(("127.0.0.1", port), count, seed, rate_hz, engine, out),
                              name="fuzzer", daemon=True)
-        t0_ns = time.monotonic_ns()
         fuzzer.start()
         fuzz: dict[str, Any] | None = None
         while fuzz is None:
@@ -145,7 +144,6 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, obj
                 fuzz = out.get()
             elif not fuzzer.is_alive():
                 fuzz = out.get(timeout=2.0) if not out.empty() else {"error": "the fuzzer process died"}
-        t1_ns = time.monotonic_ns()
         end = time.monotonic() + 0.5  # what is still in flight
         while time.monotonic() < end:
             step(end)
@@ -155,11 +153,10 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, obj
         after = link.copy()
     if "error" in fuzz:
         raise RuntimeError(f"the fuzzer failed: {fuzz['error']}")
+    t0_ns, t1_ns = fuzz["t_start_ns"], fuzz["t_end_ns"]  # the span of the sending (after making them)
     headset_frames = report.get("goals_sent", 0)
     sends = [t for t in report.get("send_times_ns", []) if t0_ns <= t <= t1_ns]
     updates = [t for t in station.stats.update_times_ns if t0_ns <= t <= t1_ns + 50_000_000]
-    s_mean, s_low = rate_figures(updates)
-    h_mean, h_low = rate_figures(sends)
     reasons = {k: getattr(after, k) - getattr(before, k) for k in REASONS}
     received = after.received - before.received
     headset_received = after.accepted - before.accepted - tap.goals_from_fuzz
@@ -175,12 +172,7 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, obj
         "commands_from_fuzz": tap.commands_from_fuzz,
         "frames_from_fuzz": tap.goals_from_fuzz,
         "headset_sessions": after.sessions,
-        "rate_hz_mean": s_mean,
-        "rate_hz_p1_low": s_low,
-        "headset_rate_hz_mean": h_mean,
-        "headset_rate_hz_p1_low": h_low,
-        "rate_mean_ratio": s_mean / h_mean if h_mean else 0.0,
-        "rate_p1_low_ratio": s_low / h_low if h_low else 0.0,
+        **rate_comparison(updates, sends),
         "headset_goals_sent": headset_frames,
         "headset_goals_applied": station.stats.goals_applied,
         "reasons": reasons,

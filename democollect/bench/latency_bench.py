@@ -71,6 +71,20 @@ def rate_figures(times_ns: list[int] | np.ndarray) -> tuple[float, float]:
     return float((t.size - 1) / ((t[-1] - t[0]) / 1e9)), float(1.0 / np.percentile(gaps, 99))
 
 
+def rate_comparison(station_ns: list[int] | np.ndarray, headset_ns: list[int] | np.ndarray) -> dict[str, float]:
+    """The station's update rate beside the headset's send rate in the same run: means, 1% lows, their ratios."""
+    rate_mean, rate_low = rate_figures(station_ns)
+    h_mean, h_low = rate_figures(headset_ns)
+    return {
+        "rate_hz_mean": rate_mean,
+        "rate_hz_p1_low": rate_low,
+        "headset_rate_hz_mean": h_mean,
+        "headset_rate_hz_p1_low": h_low,
+        "rate_mean_ratio": rate_mean / h_mean if h_mean else 0.0,
+        "rate_p1_low_ratio": rate_low / h_low if h_low else 0.0,
+    }
+
+
 def _pct_ms(values_ns, q: float) -> float | None:
     v = np.asarray(values_ns, dtype=float)
     return float(np.percentile(v, q) / 1e6) if v.size else None
@@ -193,8 +207,6 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
         send_times = report["send_times_ns"]
         window = (send_times[0], send_times[-1]) if send_times else (0, 0)
         updates = [t for t in st.update_times_ns if window[0] <= t <= window[1] + 50_000_000]
-        rate_mean, rate_low = rate_figures(updates)
-        h_mean, h_low = rate_figures(send_times)
         goals_sent = report["goals_sent"]
         link = station.transport.stats
         out: dict[str, Any] = {
@@ -208,12 +220,7 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
             "goals_received": st.goals_received,
             "goals_applied": st.goals_applied,
             "goals_applied_ratio": st.goals_applied / goals_sent if goals_sent else 0.0,
-            "rate_hz_mean": rate_mean,
-            "rate_hz_p1_low": rate_low,
-            "headset_rate_hz_mean": h_mean,
-            "headset_rate_hz_p1_low": h_low,
-            "rate_mean_ratio": rate_mean / h_mean if h_mean else 0.0,
-            "rate_p1_low_ratio": rate_low / h_low if h_low else 0.0,
+            **rate_comparison(updates, send_times),
             "goal_to_command_ms_p50": _pct_ms(st.goal_to_command_ns, 50),
             "goal_to_command_ms_p99": _pct_ms(st.goal_to_command_ns, 99),
             "rtt_ms_p50": _pct_ms(report["rtts_ns"], 50),

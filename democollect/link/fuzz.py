@@ -238,65 +238,63 @@ def kind_of(datagram: bytes) -> str:
     return "other"
 
 
+def make_fuzz(count: int, seed: int = 0, engine: str = "random") -> list[bytes]:
+    """`count` fuzz datagrams: drawn by hypothesis's engine (`fuzz_datagrams`; its generate phase only,
+    nothing fails an example) or, with engine "random", by the same operators on a seeded PRNG."""
+    if engine == "random":
+        source = random_datagrams(seed)
+        return [next(source) for _ in range(count)]
+    if engine != "hypothesis":
+        raise ValueError(f"engine must be random or hypothesis, not {engine!r}")
+    from hypothesis import HealthCheck, Phase, given, settings
+    from hypothesis import seed as hypothesis_seed
+
+    out: list[bytes] = []
+
+    def keep(datagram: bytes) -> None:
+        if len(out) < count:
+            out.append(datagram)
+
+    round_ = 0
+    while len(out) < count:  # hypothesis may end a run early when it has seen enough of a space
+        run = settings(max_examples=count, database=None, deadline=None, phases=[Phase.generate],
+                       suppress_health_check=list(HealthCheck))(hypothesis_seed(seed + round_)(given(fuzz_datagrams(seed))(keep)))
+        run()
+        round_ += 1
+    return out
+
+
 def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: float = 4000.0,
               sources: int = 4, engine: str = "random") -> dict[str, Any]:
-    """Send `count` fuzz datagrams to `station` over UDP, at most `rate_hz` a second, from `sources`
-    sockets of their own; {"datagrams", "by_kind", "engine", "seconds", "send_errors"}.
-
-    `engine` "hypothesis": hypothesis's engine draws each one (`fuzz_datagrams`; its generate
-    phase only: nothing here fails an example, the station is judged by its own counters);
-    "random": the same operators from a seeded PRNG (`random_datagrams`), for large counts.
+    """Make `count` fuzz datagrams (`make_fuzz`), then send them to `station` over UDP at most
+    `rate_hz` a second from `sources` sockets of their own; {"datagrams", "by_kind", "engine",
+    "seconds", "send_errors", "t_start_ns", "t_end_ns"} (monotonic ns of the first and last send).
     """
     import socket
     import time
 
-    if engine not in ("random", "hypothesis"):
-        raise ValueError(f"engine must be random or hypothesis, not {engine!r}")
+    datagrams = make_fuzz(count, seed, engine)
     socks = []
     for _ in range(max(1, sources)):
         s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         s.bind(("127.0.0.1", 0))
         socks.append(s)
     by_kind = {"v1": 0, "openvr": 0, "other": 0}
-    sent = errors = 0
-    start = time.monotonic()
-
-    def send(datagram: bytes) -> None:
-        nonlocal sent, errors
-        if sent >= count:
-            return
-        try:
-            socks[sent % len(socks)].sendto(datagram, station)
-        except OSError:
-            errors += 1  # e.g. a datagram larger than the socket's send buffer
-        sent += 1
-        by_kind[kind_of(datagram)] += 1
-        ahead = sent / rate_hz - (time.monotonic() - start)
-        if ahead > 0.002:
-            time.sleep(ahead)
-
+    errors = 0
+    start_ns = time.monotonic_ns()
     try:
-        if engine == "random":
-            source = random_datagrams(seed)
-            while sent < count:
-                send(next(source))
-        else:
-            _send_with_hypothesis(send, lambda: sent < count, count, seed)
+        for i, datagram in enumerate(datagrams):
+            try:
+                socks[i % len(socks)].sendto(datagram, station)
+            except OSError:
+                errors += 1  # e.g. a datagram larger than the socket's send buffer
+            by_kind[kind_of(datagram)] += 1
+            ahead = (i + 1) / rate_hz - (time.monotonic_ns() - start_ns) / 1e9
+            if ahead > 0.002:
+                time.sleep(ahead)
     finally:
         for s in socks:
             s.close()
-    return {"datagrams": sent, "by_kind": by_kind, "engine": engine, "seconds": time.monotonic() - start,
-            "send_errors": errors}
-
-
-def _send_with_hypothesis(send: Any, more: Any, count: int, seed: int) -> None:
-    from hypothesis import HealthCheck, Phase, given, settings
-    from hypothesis import seed as hypothesis_seed
-
-    strategy = fuzz_datagrams(seed)
-    round_ = 0
-    while more():  # hypothesis may end a run early when it has seen enough of a space
-        run = settings(max_examples=count, database=None, deadline=None, phases=[Phase.generate],
-                       suppress_health_check=list(HealthCheck))(hypothesis_seed(seed + round_)(given(strategy)(send)))
-        run()
-        round_ += 1
+    end_ns = time.monotonic_ns()
+    return {"datagrams": len(datagrams), "by_kind": by_kind, "engine": engine, "seconds": (end_ns - start_ns) / 1e9,
+            "send_errors": errors, "t_start_ns": start_ns, "t_end_ns": end_ns}
