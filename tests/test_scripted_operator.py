@@ -223,3 +223,26 @@ def test_run_sim_reports_per_episode_and_the_rate():
     assert all(r["operator_done"] for r in result["results"])
     with pytest.raises(ValueError):
         run_sim(load_recipe("pick_place"), "scripted", episodes=0)
+
+
+def test_it_gets_the_robot_back_after_link_holds_through_the_real_safety_filter(stack_cell, stack):
+    """Half a second of lost link every 3 s: the deadman holds, the operator brings its goal back to the hand."""
+    safety = SafetyFilter(stack.workspace, stack.safety, stack.robot.gripper_max_width)
+    outcomes = []
+    state = {"seq": 0}
+
+    def with_outages(t, action, ee):
+        if state["seq"] == 0:
+            safety.reset(ee, stack_cell.robot.gripper.get_gripper_width(), t)
+        if 1.0 <= t % 3.0 < 1.5:  # nothing arrives: only the filter's tick runs
+            decision = safety.tick(t)
+        else:
+            decision = safety.on_goal(action.goal, action.gripper_width, t, state["seq"])
+        state["seq"] += 1
+        if decision is not None:
+            outcomes.append(decision.outcome)
+        return safety.command
+
+    op, _ = drive(stack_cell, seed=4, command=with_outages)
+    assert outcomes.count("held_link_lost") >= 3
+    assert stack_cell.is_success() and op.done

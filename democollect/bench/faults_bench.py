@@ -1,7 +1,8 @@
 """`democollect bench faults`: scripted episodes recorded through a lossy network, then each file checked.
 
-The station runs here on the wall clock (as `record` does), the simulated headset with the
-scripted operator in a process of its own, and between them a fault relay in a third
+The station runs here on the wall clock (as `record` does, objects from the simulator and
+the recipe's cameras left out), the simulated headset with the scripted operator in a
+process of its own, and between them a fault relay in a third
 (link/fault_relay.py): loss, reordering, duplicates, delay and blackouts, both ways. Each
 recorded episode is then read back and checked (episodes/link_check.py): no stale goal
 applied, no command step above the safety limits, no command while the link was held,
@@ -17,7 +18,7 @@ from typing import Any
 from democollect.bench.headset_child import HeadsetProcess
 from democollect.episodes.link_check import check_link_faults
 from democollect.link.fault_relay import FaultModel, RelayProcess
-from democollect.recipes import Recipe, load_recipe
+from democollect.recipes import Recipe, load_recipe, parse_recipe
 
 
 def bench_faults(model: FaultModel, episodes: int = 10, task: str | Recipe = "stack_blocks", seed: int = 0,
@@ -32,11 +33,18 @@ def bench_faults(model: FaultModel, episodes: int = 10, task: str | Recipe = "st
     """
     if episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
-    recipe = load_recipe(task) if isinstance(task, str) else task
+    recipe = _without_cameras(load_recipe(task) if isinstance(task, str) else task)
     if out_dir is None:
         with tempfile.TemporaryDirectory(prefix="democollect-faults-") as tmp:
             return _run(model, episodes, recipe, seed, Path(tmp), time_limit_s, station_options, headset_options)
     return _run(model, episodes, recipe, seed, Path(out_dir), time_limit_s, station_options, headset_options)
+
+
+def _without_cameras(recipe: Recipe) -> Recipe:
+    """The recipe without its cameras: the bench is about the link, and rendering costs a core's third."""
+    data = recipe.model_dump(mode="json", exclude={"source"})
+    data["cameras"] = []
+    return parse_recipe(data, source=f"<{recipe.name} without cameras>")
 
 
 def _run(model: FaultModel, episodes: int, recipe: Recipe, seed: int, out_dir: Path, time_limit_s: float | None,
