@@ -672,7 +672,7 @@ def bench_faults_cmd(loss: float, reorder: float, duplicate: float, delay_ms: fl
 
 @bench.command("fuzz")
 @click.option("--count", default=100_000, show_default=True, type=click.IntRange(min=1), help="datagrams to send")
-@click.option("--rate", "rate_hz", default=4000.0, show_default=True, type=click.FloatRange(min=1.0),
+@click.option("--rate", "rate_hz", default=2000.0, show_default=True, type=click.FloatRange(min=1.0),
               help="at most this many a second")
 @click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
               help="what the real headset speaks (openvr: the station's text decoder reads every datagram)")

@@ -93,7 +93,7 @@ def _fuzz_child(station: tuple[str, int], count: int, seed: int, rate_hz: float,
         out.put({"error": traceback.format_exc()})
 
 
-def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 4000.0, objects: int = 4,
+def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 2000.0, objects: int = 4,
                protocol: str = "v1", engine: str = "random", station_options: dict[str, Any] | None = None,
                headset_options: dict[str, Any] | None = None) -> dict[str, Any]:
     """Fuzz a running station with `count` datagrams (at most `rate_hz` a second); the figures above.

@@ -264,7 +264,7 @@ def make_fuzz(count: int, seed: int = 0, engine: str = "random") -> list[bytes]:
     return out
 
 
-def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: float = 4000.0,
+def send_fuzz(station: tuple[str, int], count: int, seed: int = 0, rate_hz: float = 2000.0,
               sources: int = 4, engine: str = "random") -> dict[str, Any]:
     """Make `count` fuzz datagrams (`make_fuzz`), then send them to `station` over UDP at most
     `rate_hz` a second from `sources` sockets of their own; {"datagrams", "by_kind", "engine",

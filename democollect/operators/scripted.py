@@ -37,6 +37,8 @@ RELEASE_GAP = 0.004  # m between the placed block's bottom and its support at re
 REENGAGE = 0.03  # m: a move starts from the real hand when the last goal is further than this from it
 LAG_RESTART = 0.06  # m: a move restarts from the real hand when it lags this far behind ...
 LAG_TIME = 0.4  # s ... for this long (goals refused by the safety layer)
+LAG_ANGLE_DEG = 45.0  # deg: ... or turned this far from it during a move
+LAG_ANGLE_END_DEG = 20.0  # deg: after a move, within the safety filter's 30 deg to re-engage
 SETTLE_TIMEOUT = 2.0  # s waited after a move for the hand to arrive before going on anyway
 MAX_RETRIES = 3  # grasp attempts per object before giving up on it
 CAREFUL_NOISE = 0.35  # tremor scale when the hand is near an object
@@ -311,23 +313,26 @@ class ScriptedOperator:
     def _watch_lag(self, obs: OperatorObservation, t: float) -> None:
         """Restart the move from the real hand when the robot stopped following (refused goals).
 
-        During a move that is when the hand lags LAG_RESTART behind; once the move is over,
-        when it is still more than REENGAGE from where the move ended (the robot held while
-        the hand went on: a lost link, a jump), once per move - as a person brings the
-        controller back to the gripper they see stopped.
+        During a move that is when the hand lags LAG_RESTART behind (or LAG_ANGLE_DEG turned);
+        once the move is over, when it is still more than REENGAGE (or LAG_ANGLE_END_DEG) from
+        where the move ended (the robot held while the hand went on: a lost link, a jump),
+        once per move - as a person brings the controller back to the gripper they see stopped.
         """
         seg = self._segment
         finished = seg is None or seg.finished(t)
         if seg is None or (finished and self._restarted_after_end):
             self._lag_since = None
             return
-        if obs.ee_pose.distance(self._nominal) <= (REENGAGE if finished else LAG_RESTART):
+        near = obs.ee_pose.distance(self._nominal) <= (REENGAGE if finished else LAG_RESTART)
+        square = obs.ee_pose.angle_to(self._nominal) <= math.radians(LAG_ANGLE_END_DEG if finished else LAG_ANGLE_DEG)
+        if near and square:
             self._lag_since = None
             return
         if self._lag_since is None:
             self._lag_since = t
         elif t - self._lag_since >= LAG_TIME:
-            start = Pose(obs.ee_pose.position, self._nominal.orientation)
+            # from where the hand really is, turned as it really is (top down at its yaw)
+            start = Pose(obs.ee_pose.position, top_down(yaw_of(obs.ee_pose.orientation)))
             duration = move_duration(start, seg.end, self.style.peak_speed, self.style.peak_ang_speed, self.style.min_move_s)
             self._segment = Segment(start, seg.end, t, duration)
             self._nominal = self._segment.at(t)
