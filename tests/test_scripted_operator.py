@@ -180,20 +180,30 @@ def test_it_copes_with_refused_goals(stack_cell):
     assert stack_cell.is_success() and op.done
 
 
-def test_it_works_through_the_real_safety_filter(pick_cell, pick):
-    safety = SafetyFilter(pick.workspace, pick.safety, pick.robot.gripper_max_width)
+def _through_filter(cell, recipe, seed, silent=lambda t: False):
+    """drive() with the real safety filter between operator and robot; no goal arrives while silent(t)."""
+    safety = SafetyFilter(recipe.workspace, recipe.safety, recipe.robot.gripper_max_width)
     outcomes = []
     state = {"seq": 0}
 
     def filtered(t, action, ee):
         if state["seq"] == 0:
-            safety.reset(ee, pick_cell.robot.gripper.get_gripper_width(), t)
-        decision = safety.on_goal(action.goal, action.gripper_width, t, state["seq"])
+            safety.reset(ee, cell.robot.gripper.get_gripper_width(), t)
+        if silent(t):  # only the filter's tick runs
+            decision = safety.tick(t)
+        else:
+            decision = safety.on_goal(action.goal, action.gripper_width, t, state["seq"])
         state["seq"] += 1
-        outcomes.append(decision.outcome)
+        if decision is not None:
+            outcomes.append(decision.outcome)
         return safety.command
 
-    op, _ = drive(pick_cell, seed=3, command=filtered)
+    op, _ = drive(cell, seed=seed, command=filtered)
+    return op, outcomes
+
+
+def test_it_works_through_the_real_safety_filter(pick_cell, pick):
+    op, outcomes = _through_filter(pick_cell, pick, seed=3)
     assert pick_cell.is_success() and op.done
     assert "rejected_wall" not in outcomes and "rejected_jump" not in outcomes
 
@@ -225,24 +235,10 @@ def test_run_sim_reports_per_episode_and_the_rate():
         run_sim(load_recipe("pick_place"), "scripted", episodes=0)
 
 
+
 def test_it_gets_the_robot_back_after_link_holds_through_the_real_safety_filter(stack_cell, stack):
-    """Half a second of lost link every 3 s: the deadman holds, the operator brings its goal back to the hand."""
-    safety = SafetyFilter(stack.workspace, stack.safety, stack.robot.gripper_max_width)
-    outcomes = []
-    state = {"seq": 0}
-
-    def with_outages(t, action, ee):
-        if state["seq"] == 0:
-            safety.reset(ee, stack_cell.robot.gripper.get_gripper_width(), t)
-        if 1.0 <= t % 3.0 < 1.5:  # nothing arrives: only the filter's tick runs
-            decision = safety.tick(t)
-        else:
-            decision = safety.on_goal(action.goal, action.gripper_width, t, state["seq"])
-        state["seq"] += 1
-        if decision is not None:
-            outcomes.append(decision.outcome)
-        return safety.command
-
-    op, _ = drive(stack_cell, seed=4, command=with_outages)
+    """Half a second of lost link every 3 s, once while the hand turns to its first grasp: the deadman
+    holds the robot, and the operator brings its goal back to the hand (turned as it really is)."""
+    op, outcomes = _through_filter(stack_cell, stack, seed=5, silent=lambda t: 0.4 <= t % 3.0 < 0.9)
     assert outcomes.count("held_link_lost") >= 3
     assert stack_cell.is_success() and op.done
