@@ -12,10 +12,11 @@ sends `count` random and mutated datagrams to the same port. Measured in the one
   reached the core at all;
 - `rate_p1_low_ratio`: the station's 1% low update rate over the fuzzing against the
   headset's own send rate over the same span, as `bench latency` measures it;
-- `reasons`: the station's link counters for what it dropped (malformed, foreign, stale,
-  duplicate, fragments_incomplete), and `unaccounted`: fuzz datagrams the station received
-  that no counter took; `not_received`: those the kernel dropped before the station read
-  them (its receive buffer full).
+- `reasons`: the station's link counters for what it dropped over the fuzzing (malformed,
+  foreign, stale, duplicate, fragments_incomplete), and `unaccounted`: datagrams it read
+  that were neither delivered (`station_accepted`) nor dropped with a reason (a fragment
+  still waiting for the rest of its message; `fragments_incomplete` counts messages);
+- `headset_sessions`: headset sessions the station adopted (1: the headset kept the link).
 """
 
 from __future__ import annotations
@@ -158,9 +159,8 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 2000.0, obj
     sends = [t for t in report.get("send_times_ns", []) if t0_ns <= t <= t1_ns]
     updates = [t for t in station.stats.update_times_ns if t0_ns <= t <= t1_ns + 50_000_000]
     reasons = {k: getattr(after, k) - getattr(before, k) for k in REASONS}
-    received = after.received - before.received
-    headset_received = after.accepted - before.accepted - tap.goals_from_fuzz
-    fuzz_received = received - max(headset_received, 0)
+    received = after.received - before.received  # the headset's and the fuzzer's
+    accepted = after.accepted - before.accepted
     return {
         "datagrams": fuzz["datagrams"],
         "protocol": protocol,
@@ -176,8 +176,8 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 2000.0, obj
         "headset_goals_sent": headset_frames,
         "headset_goals_applied": station.stats.goals_applied,
         "reasons": reasons,
-        "fuzz_received": fuzz_received,
-        "not_received": max(0, fuzz["datagrams"] - fuzz_received),
-        "unaccounted": fuzz_received - sum(reasons.values()),
+        "station_received": received,
+        "station_accepted": accepted,
+        "unaccounted": received - accepted - sum(reasons.values()),
         "send_errors": fuzz["send_errors"],
     }
