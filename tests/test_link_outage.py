@@ -54,7 +54,9 @@ def test_a_socket_error_holds_the_robot_is_recorded_and_the_headset_is_heard_aga
         assert link.stats.socket_errors == 1
     ep = read_episode(path, [ch.LINK_EVENT, ch.LINK_STATS])
     events = [m["event"] for _, m in ep.topic(ch.LINK_EVENT)]
-    assert events.index("socket_error") < events.index("lost") < events.index("socket_reopened") < events.index("resumed")
+    after = events[events.index("socket_error"):]  # (a loaded machine may have held the link before, too)
+    reopened = after.index("socket_reopened")
+    assert "lost" in after[:reopened] and "resumed" in after[reopened:]
     assert ep.topic(ch.LINK_STATS)[-1][1]["socket_errors"] == 1
     assert any("socket error" in n for n in notices) and any("socket reopened" in n for n in notices)
     check = check_link_faults(path, station.recipe.safety)
