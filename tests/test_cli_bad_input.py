@@ -20,6 +20,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from mcap.reader import make_reader
 from mcap.writer import Writer
 
 from democollect.episodes import channels as ch
@@ -89,7 +90,9 @@ def _make_inputs(root: Path) -> dict[str, Path]:
         rec.log(ch.LINK_STATS, _stats(i), T0 + i * 10 * MS)
     rec.close({"stop_time_ns": str(T0 + 3000 * MS), "label": "success"})
     data = whole.read_bytes()
-    paths["truncated"].write_bytes(data[: len(data) // 2])
+    with open(whole, "rb") as f:  # cut between the end of the chunks and the footer: messages, no summary
+        chunks_end = max(c.chunk_start_offset + c.chunk_length for c in make_reader(f).get_summary().chunk_indexes)
+    paths["truncated"].write_bytes(data[: chunks_end + (len(data) - chunks_end) // 2])
     whole.unlink()
     with open(paths["foreign"], "wb") as f:  # another program's MCAP: its own schema, topic, library
         writer = Writer(f)

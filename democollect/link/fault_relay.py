@@ -23,6 +23,7 @@ import select
 import socket
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -149,7 +150,7 @@ class FaultRelay:
         seed: int = 0,
         host: str = "127.0.0.1",
         port: int = 0,
-        clock: Any = time.monotonic,
+        clock: Callable[[], float] = time.monotonic,
     ) -> None:
         self.station = (station[0], int(station[1]))
         self._clock = clock
