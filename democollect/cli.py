@@ -185,15 +185,37 @@ def _station_options(f):
     f = click.option("--port", default=STATION_PORT, show_default=True, type=int, help="UDP port the station listens on")(f)
     f = click.option("--seed", default=0, show_default=True, type=int)(f)
     f = click.option("--operator", default=None, help="simulated headset's operator (default scripted)")(f)
-    f = click.option("--headset", type=click.Choice(["udp", "sim"]), default="udp", show_default=True,
-                     help="udp: wait for a real headset; sim: a simulated headset in-process")(f)
+    f = click.option("--headset", type=click.Choice(["udp", "sim", "web"]), default="udp", show_default=True,
+                     help="udp: wait for a real headset; sim: a simulated headset in-process; web: serve the "
+                          "browser headset page (WebXR, or a desktop gizmo) over HTTPS (docs/webxr.md)")(f)
+    f = click.option("--web-port", default=8443, show_default=True, type=click.IntRange(0, 65535),
+                     help="with --headset web: the TCP port of its HTTPS page and secure WebSocket")(f)
     f = click.option("--protocol", type=click.Choice(["auto", "v1", "openvr"]), default="auto", show_default=True,
                      help="what the headset speaks: auto (told by its first datagram), v1, or openvr (the reference "
                           "Unity app's text protocol); with --headset sim, openvr makes the simulated headset speak it")(f)
     f = _objects_option(f)
     f = click.option("--realtime", is_flag=True,
                      help="run the loop thread at real-time priority (SCHED_FIFO; needs root or CAP_SYS_NICE)")(f)
+    f = click.option("--insecure", is_flag=True,
+                     help="no pairing: any machine that reaches the port can drive the robot (closed networks "
+                          "only, docs/security.md)")(f)
     return _recipe_options(f)
+
+
+def _say_insecure(insecure: bool) -> None:
+    if insecure:
+        click.secho("WARNING: --insecure: pairing is off. Any machine that can send to this station's UDP port can "
+                    "drive the robot. Use it only on a closed network (docs/security.md).", fg="red", bold=True, err=True)
+
+
+def _show_pairing(pairing, address: tuple[str, int], host: str) -> list[str]:  # noqa: ANN001 - a link Pairing
+    """Print how to pair (code, QR code) on stderr; the lines for the status panel."""
+    from democollect.session.pairing_view import pairing_lines
+
+    lines = pairing_lines(pairing, host, address[1])
+    for line in lines:
+        click.echo(line, err=True)
+    return [lines[0]]
 
 
 def _listening(host: str) -> Callable[[tuple[str, int]], None]:
@@ -210,19 +232,38 @@ def _listening(host: str) -> Callable[[tuple[str, int]], None]:
     return say
 
 
+def _web_access(say: Callable[[str], None]) -> Callable[[object], None]:
+    """What to print once the web headset's page is served: its URL (and a QR code of it),
+    the pairing code, the certificate's fingerprint."""
+
+    def tell(access) -> None:  # noqa: ANN001 - a web.station.WebHeadsetAccess
+        for line in access.lines():
+            say(line)
+        qr = access.qr_text()
+        if qr is not None:
+            click.echo(qr, err=True)
+        else:
+            say("  (no QR code: pip install segno to show one)")
+
+    return tell
+
+
 @main.command("teleop")
 @_station_options
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until Ctrl-C or the episodes are done)")
 @click.option("--episodes", default=None, type=click.IntRange(min=1), help="with --headset sim: run this many operator episodes")
 @click.option("--json", "as_json", is_flag=True)
-def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, duration, episodes,
+def teleop_cmd(recipe, insecure, realtime, objects, headset, web_port, protocol, operator, seed, port, host, duration, episodes,
                as_json) -> None:
     """Run the teleop loop without recording."""
     from democollect.session import run_teleop
 
+    _say_insecure(insecure)
     result = run_teleop(recipe, headset=headset, operator=operator or "scripted", seed=seed, host=host, port=port,
                         duration_s=duration, episodes=episodes, on_event=None if as_json else click.echo,
-                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime)
+                        on_listening=_listening(host), protocol=protocol, objects=objects, realtime=realtime,
+                        insecure=insecure, on_pairing=lambda p, a: _show_pairing(p, a, host),
+                        web_port=web_port, on_web=_web_access(lambda line: click.echo(line, err=True)))
     if as_json:
         _echo_json(result)
     else:
@@ -243,12 +284,13 @@ def teleop_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
               help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
 @click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
-def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, port, host, episodes, out_dir,
+def record_cmd(recipe, insecure, realtime, objects, headset, web_port, protocol, operator, seed, port, host, episodes, out_dir,
                time_limit, reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
 
+    _say_insecure(insecure)
     view = StatusView(enabled=not as_json, interactive=True)  # keys in every mode, the sim headset's too
     say = _listening(host)
     appender = None
@@ -270,6 +312,15 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
         where = ", ".join(f"{a}:{address[1]}" for a in listening_addresses(host)) or f"{host}:{address[1]}"
         view.listening([f"UDP {where}"])  # the panel's one place for the addresses
 
+    def on_pairing(pairing, address: tuple[str, int]) -> None:  # noqa: ANN001 - a link Pairing
+        view.listening(view.listening_lines + _show_pairing(pairing, address, host))
+
+    tell_web = _web_access(lambda line: click.echo(line, err=True))
+
+    def on_web(access) -> None:  # noqa: ANN001 - a web.station.WebHeadsetAccess
+        tell_web(access)
+        view.listening([f"web {access.urls[0]}"])
+
     def on_manager(manager) -> None:  # noqa: ANN001 - an EpisodeManager
         view.attach(manager)
         if appender is not None:
@@ -287,6 +338,8 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
                 host=host, port=port, episodes=episodes, out_dir=out_dir, time_limit_s=time_limit,
                 reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
                 on_listening=on_listening, protocol=protocol, objects=objects, live=live, realtime=realtime,
+                insecure=insecure, on_pairing=on_pairing,
+                web_port=web_port, on_web=on_web,
             )
     finally:
         if live is not None:
@@ -341,21 +394,38 @@ def record_cmd(recipe, realtime, objects, headset, protocol, operator, seed, por
 @click.option("--duration", default=None, type=float, help="seconds to run (default: until the station says done)")
 @click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
               help="openvr: speak the reference app's text protocol (no buttons: start and stop at the station)")
+@click.option("--pairing-code", envvar="DEMOCOLLECT_PAIRING_CODE", default=None,
+              help="the code the station shows at start (v1; or set DEMOCOLLECT_PAIRING_CODE)")
+@click.option("--insecure", is_flag=True, help="send without pairing (a station run with --insecure)")
 @click.option("--json", "as_json", is_flag=True)
-def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protocol, as_json) -> None:
+def headset_cmd(station_addr, recipe, operator, rate_hz, seed, duration, protocol, pairing_code, insecure,
+                as_json) -> None:
     """A simulated headset: a scripted operator talking to a station over UDP."""
+    from democollect.link.pairing import Pairing, PairingError
     from democollect.operators.sim_headset import SimulatedHeadset
 
     host, _, port = station_addr.rpartition(":")
     if not host or not port.isdigit():
         raise click.BadParameter("expected HOST:PORT", param_hint="--station")
+    pairing = None
+    if protocol == "v1" and not insecure:
+        if pairing_code is None:
+            raise click.UsageError("give the station's pairing code (--pairing-code, shown by the station at start), "
+                                   "or --insecure for a station run with --insecure")
+        try:
+            pairing = Pairing(pairing_code)
+        except PairingError as err:
+            raise click.BadParameter(str(err), param_hint="--pairing-code") from None
     headset = SimulatedHeadset(recipe, (host, int(port)), operator=operator, rate_hz=rate_hz, seed=seed,
-                               protocol=protocol)
+                               protocol=protocol, pairing=pairing, ages_every_s=1.0)
     report = headset.run(duration_s=duration)
     if as_json:
         _echo_json(report.to_dict())
     else:
-        _table("headset", [(k, v) for k, v in report.to_dict().items() if not isinstance(v, (list, dict))])
+        out = report.to_dict()
+        rows = [(k, v) for k, v in out.items() if not isinstance(v, (list, dict))]
+        rows += [(f"scene {k}", v) for k, v in (out.get("scene_age") or {}).items()]  # how stale its scene was
+        _table("headset", rows)
 
 
 # --- files ---------------------------------------------------------------------------------
@@ -629,6 +699,85 @@ def bench_latency_cmd(objects: int, rate_hz: float, duration: float, flood: bool
     except ValueError as err:  # a bad figure given on the command line
         raise DemocollectError(str(err)) from None
     _bench_out("bench latency", result, as_json)
+
+
+@bench.command("pairing")
+@click.option("--datagrams", default=20000, show_default=True, type=click.IntRange(min=1))
+@click.option("--json", "as_json", is_flag=True)
+def bench_pairing_cmd(datagrams: int, as_json: bool) -> None:
+    """The receive path's cost per datagram with the pairing tag checked, beside without it."""
+    from democollect.bench.pairing_bench import bench_pairing
+
+    _bench_out("bench pairing", bench_pairing(datagrams=datagrams), as_json)
+
+
+@bench.command("overload")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="what the simulated headset speaks")
+@click.option("--max", "max_objects", default=10_000, show_default=True, type=click.IntRange(min=1),
+              help="stop at this many objects")
+@click.option("--spawn-rate", default=4.0, show_default=True, type=click.FloatRange(min=0, min_open=True),
+              help="blocks added a second (the paper: 4)")
+@click.option("--rate", "rate_hz", default=90.0, show_default=True, type=click.FloatRange(min=0, min_open=True),
+              help="the headset's frame rate (Hz)")
+@click.option("--bandwidth", "bandwidth_bits", default=None, type=click.FloatRange(min=100_000),
+              help="cap on what the station sends (bits/s; default: none)")
+@click.option("--hold", "hold_s", default=3.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="seconds each measured count is held")
+@click.option("--realtime", is_flag=True, help="run the station's loop and the headset at real-time priority")
+@click.option("--record", "record_dir", default=None, type=click.Path(file_okay=False),
+              help="record the run (every object's state each control tick) into an MCAP file in this folder")
+@click.option("--json", "as_json", is_flag=True)
+@click.option("--plot", "plot_png", default=None, type=click.Path(dir_okay=False), help="write a PNG of rate and pose age")
+def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
+                       hold_s: float, realtime: bool, record_dir: str | None, as_json: bool, plot_png: str | None) -> None:
+    """The paper's overload test: random moving blocks added until --max, through the real link."""
+    from democollect.bench.overload_bench import bench_overload, milestones_time_s
+
+    try:
+        with _working("bench overload", milestones_time_s(max_objects, spawn_rate, hold_s), enabled=not as_json):
+            result = bench_overload(protocol=protocol, max_objects=max_objects, spawn_rate=spawn_rate,
+                                    rate_hz=rate_hz, bandwidth_bits=bandwidth_bits, hold_s=hold_s,
+                                    realtime=realtime, record_dir=record_dir)
+    except ValueError as err:  # a bad figure given on the command line
+        raise DemocollectError(str(err)) from None
+    if plot_png:
+        from democollect.bench.overload_plot import plot_overload
+
+        plot_overload(result, plot_png)
+    if as_json:
+        _echo_json(result)
+    else:
+        _bench_out("bench overload", result, False)
+        _table("per object count", [
+            (str(c["objects"]), f"rate {c['rate_hz_mean']:.1f} Hz (1% low {c['rate_hz_p1_low']:.1f}, headset "
+                           f"{c['headset_rate_hz_p1_low']:.1f}), refreshed {100 * c['refreshed_share']:.0f}%, "
+                           f"{c['bytes_per_s'] * 8 / 1e6:.1f} Mbit/s, pose age p99 {_ms(c['pose_age_ms_p99'])} "
+                           f"(near hand {_ms(c['pose_age_ms_p99_near_hand'])})")
+            for c in result["counts"]])
+
+
+def _ms(v: float | None) -> str:
+    return "-" if v is None else f"{v:.0f} ms"
+
+
+@bench.command("web")
+@click.option("--objects", default=4, show_default=True, type=click.IntRange(min=1))
+@click.option("--duration", default=20.0, show_default=True, type=float, help="seconds of each of the two runs")
+@click.option("--json", "as_json", is_flag=True)
+def bench_web_cmd(objects: int, duration: float, as_json: bool) -> None:
+    """Round trip through the web headset page in headless Chromium, beside the UDP simulated headset's."""
+    from democollect.bench.web_bench import bench_web
+
+    with _working("bench web", 2 * duration, enabled=not as_json):
+        result = bench_web(objects=objects, duration_s=duration)
+    if as_json:
+        _echo_json(result)
+    else:
+        rows = [(f"web {k}", v) for k, v in result["web"].items()]
+        rows += [(f"udp {k}", v) for k, v in result["udp"].items()]
+        rows += [(k, v) for k, v in result.items() if "ratio" in k]
+        _table("bench web", rows)
 
 
 @bench.command("faults")

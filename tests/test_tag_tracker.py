@@ -71,6 +71,18 @@ def test_leaves_after_time_unseen_and_must_enter_again():
     assert tr.counts.enters == 2
 
 
+def test_results_that_arrive_late_still_enter_and_stay():
+    # each detection arrives 2 s after its frame (a loaded machine): twice the leave time
+    tr = TagTracker(["a"], enter_after=3, leave_after_s=1.0)
+    for i in range(3):
+        out = feed(tr, [det("a", 0.1 * i, [0.5, 0, 0.02])], 2.0 + 0.1 * i)
+    assert list(out) == ["a"] and tr.counts.enters == 1
+    for now in (2.3, 2.9):  # nothing new yet: still within leave_after_s of what the cameras saw
+        assert "a" in feed(tr, [], now)
+    assert feed(tr, [], 3.3) == {}  # the cameras stopped: it leaves, lag included
+    assert tr.counts.leaves == 1
+
+
 def test_velocity_of_a_sliding_block():
     tr = TagTracker(["a"], enter_after=2, window_s=0.3)
     v = np.array([0.2, -0.1, 0.05])
@@ -146,3 +158,18 @@ def test_quat_log_takes_the_short_way():
 def test_bad_settings_are_refused():
     with pytest.raises(ValueError):
         TagTracker(["a"], enter_after=0)
+
+
+def test_a_head_on_detection_takes_the_pose_nearer_the_track():
+    """Of a head-on tag's two poses (IPPE's), the one nearer the track's orientation is used, whichever fits
+    the corners better; a detection without an alternative is used as it is."""
+    from dataclasses import replace
+
+    tr = TagTracker(["a"], enter_after=1)
+    feed(tr, [det("a", 0.0, [0.5, 0, 0.02], yaw=0.1)], 0.0)
+    right = Pose([0.5, 0, 0.02], quat_from_euler(0.0, 0.0, 0.12))
+    tilted = Pose([0.51, 0, 0.02], quat_from_euler(0.5, 0.0, 0.12))  # the wrong tilt fits a little better
+    out = feed(tr, [replace(det("a", 0.1, [0, 0, 0]), pose=tilted, alternative=right)], 0.1)
+    assert out["a"].pose.distance(right) < 1e-9 and tr.counts.flipped == 1
+    out = feed(tr, [replace(det("a", 0.2, [0, 0, 0]), pose=right, alternative=tilted)], 0.2)
+    assert out["a"].pose.distance(right) < 1e-9 and tr.counts.flipped == 1  # already the nearer one

@@ -46,13 +46,21 @@ def recipe_with_objects(n: int, base: str = "pick_place") -> Recipe:
     return parse_recipe(data, source=f"<{n} objects>")
 
 
-def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any) -> None:
-    """Child process body: a wandering simulated headset; puts its report on `out`."""
+def pairing_code(station: Any) -> str | None:
+    """The code a headset process pairs with (None: the station's link is insecure)."""
+    pairing = getattr(station.transport, "pairing", None)
+    return None if pairing is None else pairing.code
+
+
+def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any,
+                    code: str | None = None) -> None:
+    """Child process body: a wandering simulated headset, paired by `code`; puts its report on `out`."""
     from democollect.operators.sim_headset import SimulatedHeadset
     from democollect.recipes import recipe_from_yaml
 
     recipe = recipe_from_yaml(recipe_yaml, "<bench>")
-    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood)
+    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood,
+                               pairing=code)
     report = headset.run(duration_s=duration_s)
     out.put({
         "goals_sent": report.goals_sent,
@@ -94,6 +102,9 @@ def _pct_ms(values_ns, q: float) -> float | None:
 VISION_CAMERA_OFFSET = (0.25, 0.0, 0.4)
 
 
+VISION_WARMUP_TIMEOUT_S = 180.0
+
+
 def with_vision_camera(recipe: Recipe) -> Recipe:
     """The recipe with one static camera looking down at its blocks from the front, as its only camera."""
     centre = np.mean([o.pose.position for o in recipe.objects], axis=0)
@@ -113,9 +124,10 @@ def _vision_station(recipe: Recipe, port: int) -> Iterator[Any]:
     from democollect.core.station import StationCore
     from democollect.link.endpoint import StationEndpoint
     from democollect.rig import make_rig
+    from democollect.session.stations import station_pairing
 
     with ExitStack() as stack:
-        endpoint = StationEndpoint(host="127.0.0.1", port=port)
+        endpoint = StationEndpoint(host="127.0.0.1", port=port, pairing=station_pairing(insecure=False))
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=0, cameras=False, objects="vision")
         stack.callback(rig.close)
@@ -167,6 +179,21 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
     return out
 
 
+def _wait_until_tracked(station: Any, objects: int, timeout_s: float = VISION_WARMUP_TIMEOUT_S) -> None:
+    """Run the station until the tag tracker has entered every block, before the measured run.
+
+    The figures are of the steady state: on a loaded machine the first detections can take
+    many seconds (each render and detection waits for a core), which is not the loop's latency.
+    """
+    counts = station.rig.tracker.tracker.counts
+    deadline = time.monotonic() + timeout_s
+    while counts.enters < objects:
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"the tag tracker entered {counts.enters} of {objects} blocks in {timeout_s:.0f} s: "
+                               "the vision camera sees too little (or the machine is far too loaded)")
+        station.step(time.monotonic() + 0.05)
+
+
 def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool, objects_source: str) -> dict[str, Any]:
     from democollect.session import open_station
 
@@ -181,9 +208,12 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
     ctx = mp.get_context("spawn")
     results = ctx.Queue()
     with opened as station:
+        if objects_source == "vision":
+            _wait_until_tracked(station, objects)
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))  # the headset's operator acts
         port = station.transport.address[1]
-        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
+        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results,
+                                                         pairing_code(station)), daemon=True)
         proc.start()
         report = None
         deadline = time.monotonic() + duration_s + 60.0

@@ -5,9 +5,13 @@
   misread tag never creates an object in the headset.
 - It leaves after `leave_after_s` unseen. Until then it keeps its key and its last pose
   (at rest): the gripper hiding the block it carries is not a delete and a create.
-- Detections of one object from several cameras at about the same instant are fused:
-  a weighted mean (weights fall with reprojection error and distance) after dropping
-  estimates far from the others.
+- Detections of one object at about the same instant (several cameras, several tags of
+  the object) are fused: a weighted mean (weights grow with the tag's image area and fall
+  with distance and reprojection error) after dropping estimates far from the consensus.
+  An object with tags on several faces stays tracked while any one of them is seen.
+- A small or head-on tag has two poses (IPPE's two solutions, tilted either way) that fit
+  its corners about equally; of the two, the one the other detections of the moment and
+  the track's last pose agree with is taken.
 - Velocity and angular velocity are least-squares slopes of the positions and rotation
   vectors over the last `window_s` seconds of fused poses.
 
@@ -18,7 +22,7 @@ delivered and returns the objects present.
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Iterable, Protocol
 
 import numpy as np
@@ -56,18 +60,59 @@ def average_quat(quats: list[np.ndarray], weights: list[float]) -> np.ndarray:
     return normalize_quat(acc)
 
 
+def view_weight(d: ObjectDetection) -> float:
+    """How much one estimate counts in a fusion: its inverse depth variance, up to a constant.
+
+    A tag's depth error from a pixel of corner noise grows as distance^2 / (its edge in pixels),
+    so the weight is the tag's image area (size, distance and obliqueness: a tag seen at a
+    grazing angle is a thin sliver) over distance^2, lowered further by the reprojection error."""
+    return max(d.image_area_px, 1.0) / ((d.distance_m + 0.05) ** 2 * (d.reprojection_error_px + 0.2))
+
+
 def fuse(detections: list[ObjectDetection], outlier_m: float) -> Pose:
-    """One pose from several estimates of the same object at the same instant."""
+    """One pose from several estimates of the same object at the same instant (several cameras, several tags).
+
+    The estimate with the most weight within `outlier_m` of it anchors the fusion; those farther from it
+    (an IPPE flip, a misread) are dropped, the rest averaged by `view_weight`."""
     if len(detections) == 1:
         return detections[0].pose
+    weights = [view_weight(d) for d in detections]
     pos = np.array([d.pose.position for d in detections])
-    median = np.median(pos, axis=0)
-    keep = [d for d, p in zip(detections, pos) if np.linalg.norm(p - median) <= outlier_m] or detections
-    # the pose error of a tag grows with its distance and its reprojection error
-    weights = [1.0 / ((d.distance_m + 0.05) ** 2 * (d.reprojection_error_px + 0.2)) for d in keep]
-    total = sum(weights)
-    position = sum(w * d.pose.position for w, d in zip(weights, keep)) / total
-    return Pose(position, average_quat([d.pose.orientation for d in keep], weights))
+    near = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2) <= outlier_m
+    anchor = int(np.argmax(near.astype(float) @ np.asarray(weights)))
+    keep = [i for i in range(len(detections)) if near[anchor, i]]
+    total = sum(weights[i] for i in keep)
+    position = sum(weights[i] * pos[i] for i in keep) / total
+    return Pose(position, average_quat([detections[i].pose.orientation for i in keep], [weights[i] for i in keep]))
+
+
+AGREE_RAD = np.radians(15.0)  # two orientation estimates this close are taken to agree
+
+
+def resolve_ambiguity(detections: list[ObjectDetection], prior: Pose | None) -> list[ObjectDetection]:
+    """Choose, for each detection with two poses (IPPE's: a small or head-on tag fits both tilts), the one
+    nearer in orientation to the consensus: the candidate pose that the most weight agrees with (each
+    detection by `view_weight`, the track's last pose `prior` as one more vote); a tie goes to the
+    better-fitting poses. Without a second opinion each keeps its better-fitting pose."""
+    if all(d.alternative is None for d in detections) or (len(detections) == 1 and prior is None):
+        return detections
+    weights = [view_weight(d) for d in detections]
+    options = [[d.pose] if d.alternative is None else [d.pose, d.alternative] for d in detections]
+    voters = list(zip(options, weights))
+    if prior is not None:
+        voters.append(([prior], float(np.mean(weights))))
+    best, best_score = None, -1.0
+    # the better-fitting poses first, so that a tie goes to them
+    for cand in [o[0] for o in options] + [o[1] for o in options if len(o) > 1]:
+        score = sum(w for o, w in voters if min(c.angle_to(cand) for c in o) <= AGREE_RAD)
+        if score > best_score:
+            best, best_score = cand, score
+    out = []
+    for d in detections:
+        if d.alternative is not None and d.alternative.angle_to(best) < d.pose.angle_to(best):
+            d = replace(d, pose=d.alternative, alternative=d.pose)
+        out.append(d)
+    return out
 
 
 @dataclass
@@ -91,6 +136,7 @@ class TrackerCounts:
     enters: int = 0
     leaves: int = 0
     rejected_enters: int = 0  # candidate runs broken by an inconsistent detection
+    flipped: int = 0  # head-on detections whose other IPPE pose was taken (nearer the reference)
 
 
 class TagTracker:
@@ -118,6 +164,9 @@ class TagTracker:
         self.window_s = window_s
         self.extra = extra
         self.counts = TrackerCounts()
+        # Unseen time is counted up to what the cameras have looked at, not up to now: results
+        # that arrive late (a loaded machine, a slow detector) must not make objects leave.
+        self.lag_s = 0.0
         self.tracks: dict[str, Track] = {}
         self._pending: list[ObjectDetection] = []
 
@@ -137,6 +186,9 @@ class TagTracker:
         """Fold in the new detections, drop objects unseen too long, return those present."""
         new = sorted(self._take(), key=lambda d: d.t_s)
         self.counts.detections += len(new)
+        if new:  # how far behind the cameras' results arrive (render or capture, then detection)
+            self.lag_s = max(0.0, now_s - new[-1].t_s)
+        seen_until = now_s - self.lag_s  # the latest instant the cameras have looked at
         by_key: dict[str, list[ObjectDetection]] = {}
         for d in new:
             by_key.setdefault(d.key, []).append(d)
@@ -154,13 +206,13 @@ class TagTracker:
         states = []
         for key in list(self.tracks):
             track = self.tracks[key]
-            if now_s - track.last_seen_s > self.leave_after_s:
+            if seen_until - track.last_seen_s > self.leave_after_s:
                 if track.confirmed:
                     self.counts.leaves += 1
                 del self.tracks[key]
                 continue
             if track.confirmed:
-                states.append(self._state(track, now_s))
+                states.append(self._state(track, seen_until))
         if self.extra is not None:
             states.extend(self.extra())
         return states
@@ -170,7 +222,10 @@ class TagTracker:
         if t <= track.last_seen_s:
             self.counts.stale += len(group)
             return
-        pose = fuse(group, self.consistency_m)
+        prior = track.pose if track.pose is not None and t - track.last_seen_s <= self.leave_after_s else None
+        resolved = resolve_ambiguity(group, prior)
+        self.counts.flipped += sum(a is not b for a, b in zip(group, resolved))
+        pose = fuse(resolved, self.consistency_m)
         if not track.confirmed:
             consistent = (
                 track.pose is not None
@@ -191,9 +246,9 @@ class TagTracker:
         track.last_seen_s = t
         track.history.append((t, pose))
 
-    def _state(self, track: Track, now_s: float) -> ObjectState:
+    def _state(self, track: Track, seen_until_s: float) -> ObjectState:
         recent = [(t, p) for t, p in track.history if t >= track.last_seen_s - self.window_s]
-        if now_s - track.last_seen_s > self.window_s or len(recent) < 2:
+        if seen_until_s - track.last_seen_s > self.window_s or len(recent) < 2:
             # unseen for a while (occluded): hold the last pose, at rest
             return ObjectState(track.key, track.pose)
         return ObjectState(track.key, track.pose, *velocities(recent))
