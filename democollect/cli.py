@@ -828,8 +828,10 @@ def bench_faults_cmd(loss: float, reorder: float, duplicate: float, delay_ms: fl
 @click.option("--engine", type=click.Choice(["random", "hypothesis"]), default="random", show_default=True,
               help="who makes the datagrams: the mutations on a seeded PRNG, or hypothesis's engine (~10 ms each)")
 @click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--insecure", is_flag=True, help="fuzz a station without pairing: every v1 datagram reaches the decoder")
 @click.option("--json", "as_json", is_flag=True)
-def bench_fuzz_cmd(count: int, rate_hz: float, protocol: str, engine: str, seed: int, as_json: bool) -> None:
+def bench_fuzz_cmd(count: int, rate_hz: float, protocol: str, engine: str, seed: int, insecure: bool,
+                   as_json: bool) -> None:
     """Random and mutated datagrams of both protocols at a running station beside a headset: crashes, commands, rate."""
     try:
         import hypothesis  # noqa: F401 - the fuzzer's generator
@@ -838,7 +840,8 @@ def bench_fuzz_cmd(count: int, rate_hz: float, protocol: str, engine: str, seed:
     from democollect.bench.fuzz_bench import bench_fuzz
 
     with _working("bench fuzz", enabled=not as_json):
-        result = bench_fuzz(count=count, seed=seed, rate_hz=rate_hz, protocol=protocol, engine=engine)
+        result = bench_fuzz(count=count, seed=seed, rate_hz=rate_hz, protocol=protocol, engine=engine,
+                            insecure=insecure)
     _bench_out("bench fuzz", result, as_json)
 
 

@@ -111,7 +111,7 @@ def test_a_station_through_a_bad_network_applies_no_stale_goal_holds_and_resumes
     with open_station(recipe, host="127.0.0.1", port=0) as station:
         relay = FaultRelay(("127.0.0.1", station.transport.address[1]), model, seed=1).start()
         try:
-            client = HeadsetEndpoint(relay.address, host="127.0.0.1", port=0)
+            client = HeadsetEndpoint(relay.address, host="127.0.0.1", port=0, pairing=station.transport.pairing)
             driver = Driver(station, client=client)
             try:
                 with recording(station, path):

@@ -80,9 +80,16 @@ def _check(result: dict, count: int) -> None:
 
 
 def test_a_running_v1_station_beside_its_headset_survives_thousands_of_bad_datagrams() -> None:
-    result = bench_fuzz(count=3000, rate_hz=2000)
+    result = bench_fuzz(count=3000, rate_hz=2000)  # paired: the tag check drops them first
     _check(result, 3000)
     assert result["by_kind"]["v1"] > 0 and result["by_kind"]["openvr"] > 0 and result["by_kind"]["other"] > 0
+    assert result["reasons"]["unauthenticated"] > 0
+
+
+def test_an_insecure_station_reads_every_fuzzed_datagram_with_its_decoder() -> None:
+    result = bench_fuzz(count=3000, rate_hz=2000, insecure=True)  # no tag check: the decoder and window see all
+    _check(result, 3000)
+    assert result["reasons"]["unauthenticated"] == 0 and result["reasons"]["malformed"] > 0
 
 
 def test_a_running_openvr_station_reads_hypothesis_datagrams_with_its_text_decoder() -> None:

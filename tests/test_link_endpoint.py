@@ -280,7 +280,7 @@ def test_stats_forms() -> None:
     if schema.exists():  # the recording schema of /link/stats takes exactly these counters (the pairing ones optional)
         loaded = json.loads(schema.read_text())
         assert set(loaded["properties"]) == set(RECORDED_COUNTERS)
-        assert set(RECORDED_COUNTERS) - set(loaded["required"]) == {"foreign", "unauthenticated", "bad_tag", "replayed"}
+        assert set(RECORDED_COUNTERS) - set(loaded["required"]) == {"foreign", "unauthenticated", "bad_tag", "replayed", "send_errors", "socket_errors"}
     assert set(c.counters()) == set(RECORDED_COUNTERS)
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from democollect.bench.headset_child import HeadsetProcess
+from democollect.bench.latency_bench import pairing_code
 from democollect.episodes.link_check import check_link_faults
 from democollect.link.fault_relay import FaultModel, RelayProcess
 from democollect.recipes import Recipe, load_recipe, parse_recipe
@@ -53,6 +54,7 @@ def _run(model: FaultModel, episodes: int, recipe: Recipe, seed: int, out_dir: P
     from democollect.session.manager import EpisodeManager, SessionConfig
 
     with open_station(recipe, seed=seed, host="127.0.0.1", port=0, **(station_options or {})) as station:
+        headset_options = {"pairing": pairing_code(station), **(headset_options or {})}  # None: insecure
         port = station.transport.address[1]
         relay = RelayProcess(("127.0.0.1", port), model, seed=seed)
         headset = HeadsetProcess(recipe, relay.address, operator="scripted", seed=seed, options=headset_options)

@@ -27,14 +27,14 @@ import traceback
 from typing import Any
 
 from democollect.bench.headset_child import HeadsetProcess
-from democollect.bench.latency_bench import rate_comparison, recipe_with_objects
+from democollect.bench.latency_bench import pairing_code, rate_comparison, recipe_with_objects
 from democollect.core.station import APPLIED_OUTCOMES
 from democollect.core.tap import RecordingStart, RobotSample
 from democollect.geometry import Pose
 from democollect.link.messages import EpisodeState, EpisodeStatus, HeadsetFrame
 from democollect.safety.filter import SafetyDecision
 
-REASONS = ("malformed", "foreign", "stale", "duplicate", "fragments_incomplete")
+REASONS = ("malformed", "foreign", "stale", "duplicate", "fragments_incomplete", "unauthenticated", "bad_tag", "replayed")
 
 
 class SenderTap:
@@ -96,13 +96,14 @@ def _fuzz_child(station: tuple[str, int], count: int, seed: int, rate_hz: float,
 
 def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 2000.0, objects: int = 4,
                protocol: str = "v1", engine: str = "random", station_options: dict[str, Any] | None = None,
-               headset_options: dict[str, Any] | None = None) -> dict[str, Any]:
+               headset_options: dict[str, Any] | None = None, insecure: bool = False) -> dict[str, Any]:
     """Fuzz a running station with `count` datagrams (at most `rate_hz` a second); the figures above.
 
     `protocol`: what the real headset speaks ("v1", or "openvr": then the station's text
     decoder reads every datagram first). `engine`: link.fuzz.send_fuzz's. `station_options`
     go to `session.open_station` and `headset_options` to the SimulatedHeadset, so the same
-    run checks a paired and an insecure station.
+    run checks a paired and an insecure station. The station pairs (its headset with it) unless
+    `insecure`: then every fuzzed v1 datagram reaches the decoder and the sequence window.
     """
     if count < 1:
         raise ValueError(f"--count must be >= 1, got {count}")
@@ -114,7 +115,9 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 2000.0, obj
     recipe = recipe_with_objects(objects)
     ctx = mp.get_context("spawn")
     crashes: list[str] = []
-    with open_station(recipe, seed=seed, host="127.0.0.1", port=0, **(station_options or {})) as station:
+    station_options = {"insecure": insecure, **(station_options or {})}
+    with open_station(recipe, seed=seed, host="127.0.0.1", port=0, **station_options) as station:
+        headset_options = {"pairing": pairing_code(station), **headset_options}
 
         def step(until: float) -> None:
             try:
@@ -172,6 +175,7 @@ def bench_fuzz(count: int = 100_000, seed: int = 0, rate_hz: float = 2000.0, obj
         "commands_from_fuzz": tap.commands_from_fuzz,
         "frames_from_fuzz": tap.goals_from_fuzz,
         "headset_sessions": after.sessions,
+        "station_paired": station_options["insecure"] is False,
         **rate_comparison(updates, sends),
         "headset_goals_sent": headset_frames,
         "headset_goals_applied": station.stats.goals_applied,
