@@ -20,10 +20,12 @@ from pathlib import Path
 
 import pytest
 import yaml
+from mcap.reader import make_reader
 from mcap.writer import Writer
 
 from democollect.episodes import channels as ch
 from democollect.episodes.recorder import Recorder
+from democollect.link.stats import RECORDED_COUNTERS
 from democollect.recipes import RECIPES_DIR
 
 _SCRIPT = Path(sys.executable).with_name("democollect")
@@ -69,8 +71,7 @@ def _tree_digest(root: Path) -> dict[str, str]:
 
 
 def _stats(i: int) -> dict:
-    return dict.fromkeys(["received", "accepted", "stale", "duplicate", "malformed", "fragments_incomplete",
-                          "sent", "bytes_in", "bytes_out"], i)
+    return dict.fromkeys(RECORDED_COUNTERS, i)
 
 
 def _make_inputs(root: Path) -> dict[str, Path]:
@@ -89,7 +90,9 @@ def _make_inputs(root: Path) -> dict[str, Path]:
         rec.log(ch.LINK_STATS, _stats(i), T0 + i * 10 * MS)
     rec.close({"stop_time_ns": str(T0 + 3000 * MS), "label": "success"})
     data = whole.read_bytes()
-    paths["truncated"].write_bytes(data[: len(data) // 2])
+    with open(whole, "rb") as f:  # cut between the end of the chunks and the footer: messages, no summary
+        chunks_end = max(c.chunk_start_offset + c.chunk_length for c in make_reader(f).get_summary().chunk_indexes)
+    paths["truncated"].write_bytes(data[: chunks_end + (len(data) - chunks_end) // 2])
     whole.unlink()
     with open(paths["foreign"], "wb") as f:  # another program's MCAP: its own schema, topic, library
         writer = Writer(f)

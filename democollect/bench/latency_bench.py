@@ -46,13 +46,21 @@ def recipe_with_objects(n: int, base: str = "pick_place") -> Recipe:
     return parse_recipe(data, source=f"<{n} objects>")
 
 
-def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any) -> None:
-    """Child process body: a wandering simulated headset; puts its report on `out`."""
+def pairing_code(station: Any) -> str | None:
+    """The code a headset process pairs with (None: the station's link is insecure)."""
+    pairing = getattr(station.transport, "pairing", None)
+    return None if pairing is None else pairing.code
+
+
+def headset_process(recipe_yaml: str, station_port: int, rate_hz: float, duration_s: float, flood: bool, out: Any,
+                    code: str | None = None) -> None:
+    """Child process body: a wandering simulated headset, paired by `code`; puts its report on `out`."""
     from democollect.operators.sim_headset import SimulatedHeadset
     from democollect.recipes import recipe_from_yaml
 
     recipe = recipe_from_yaml(recipe_yaml, "<bench>")
-    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood)
+    headset = SimulatedHeadset(recipe, ("127.0.0.1", station_port), operator="wander", rate_hz=rate_hz, flood=flood,
+                               pairing=code)
     report = headset.run(duration_s=duration_s)
     out.put({
         "goals_sent": report.goals_sent,
@@ -71,6 +79,20 @@ def rate_figures(times_ns: list[int] | np.ndarray) -> tuple[float, float]:
     return float((t.size - 1) / ((t[-1] - t[0]) / 1e9)), float(1.0 / np.percentile(gaps, 99))
 
 
+def rate_comparison(station_ns: list[int] | np.ndarray, headset_ns: list[int] | np.ndarray) -> dict[str, float]:
+    """The station's update rate beside the headset's send rate in the same run: means, 1% lows, their ratios."""
+    rate_mean, rate_low = rate_figures(station_ns)
+    h_mean, h_low = rate_figures(headset_ns)
+    return {
+        "rate_hz_mean": rate_mean,
+        "rate_hz_p1_low": rate_low,
+        "headset_rate_hz_mean": h_mean,
+        "headset_rate_hz_p1_low": h_low,
+        "rate_mean_ratio": rate_mean / h_mean if h_mean else 0.0,
+        "rate_p1_low_ratio": rate_low / h_low if h_low else 0.0,
+    }
+
+
 def _pct_ms(values_ns, q: float) -> float | None:
     v = np.asarray(values_ns, dtype=float)
     return float(np.percentile(v, q) / 1e6) if v.size else None
@@ -78,6 +100,9 @@ def _pct_ms(values_ns, q: float) -> float | None:
 
 # A static 640x480 camera this far behind and above the blocks' centre decodes their tags.
 VISION_CAMERA_OFFSET = (0.25, 0.0, 0.4)
+
+
+VISION_WARMUP_TIMEOUT_S = 180.0
 
 
 def with_vision_camera(recipe: Recipe) -> Recipe:
@@ -99,9 +124,10 @@ def _vision_station(recipe: Recipe, port: int) -> Iterator[Any]:
     from democollect.core.station import StationCore
     from democollect.link.endpoint import StationEndpoint
     from democollect.rig import make_rig
+    from democollect.session.stations import station_pairing
 
     with ExitStack() as stack:
-        endpoint = StationEndpoint(host="127.0.0.1", port=port)
+        endpoint = StationEndpoint(host="127.0.0.1", port=port, pairing=station_pairing(insecure=False))
         stack.callback(endpoint.close)
         rig = make_rig(recipe, seed=0, cameras=False, objects="vision")
         stack.callback(rig.close)
@@ -153,6 +179,21 @@ def bench_latency(objects: int = 4, rate_hz: float = 90.0, duration_s: float = 2
     return out
 
 
+def _wait_until_tracked(station: Any, objects: int, timeout_s: float = VISION_WARMUP_TIMEOUT_S) -> None:
+    """Run the station until the tag tracker has entered every block, before the measured run.
+
+    The figures are of the steady state: on a loaded machine the first detections can take
+    many seconds (each render and detection waits for a core), which is not the loop's latency.
+    """
+    counts = station.rig.tracker.tracker.counts
+    deadline = time.monotonic() + timeout_s
+    while counts.enters < objects:
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"the tag tracker entered {counts.enters} of {objects} blocks in {timeout_s:.0f} s: "
+                               "the vision camera sees too little (or the machine is far too loaded)")
+        station.step(time.monotonic() + 0.05)
+
+
 def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool, objects_source: str) -> dict[str, Any]:
     from democollect.session import open_station
 
@@ -167,9 +208,12 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
     ctx = mp.get_context("spawn")
     results = ctx.Queue()
     with opened as station:
+        if objects_source == "vision":
+            _wait_until_tracked(station, objects)
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))  # the headset's operator acts
         port = station.transport.address[1]
-        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results), daemon=True)
+        proc = ctx.Process(target=headset_process, args=(recipe.to_yaml(), port, rate_hz, duration_s, flood, results,
+                                                         pairing_code(station)), daemon=True)
         proc.start()
         report = None
         deadline = time.monotonic() + duration_s + 60.0
@@ -193,8 +237,6 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
         send_times = report["send_times_ns"]
         window = (send_times[0], send_times[-1]) if send_times else (0, 0)
         updates = [t for t in st.update_times_ns if window[0] <= t <= window[1] + 50_000_000]
-        rate_mean, rate_low = rate_figures(updates)
-        h_mean, h_low = rate_figures(send_times)
         goals_sent = report["goals_sent"]
         link = station.transport.stats
         out: dict[str, Any] = {
@@ -208,12 +250,7 @@ def _bench_latency(objects: int, rate_hz: float, duration_s: float, flood: bool,
             "goals_received": st.goals_received,
             "goals_applied": st.goals_applied,
             "goals_applied_ratio": st.goals_applied / goals_sent if goals_sent else 0.0,
-            "rate_hz_mean": rate_mean,
-            "rate_hz_p1_low": rate_low,
-            "headset_rate_hz_mean": h_mean,
-            "headset_rate_hz_p1_low": h_low,
-            "rate_mean_ratio": rate_mean / h_mean if h_mean else 0.0,
-            "rate_p1_low_ratio": rate_low / h_low if h_low else 0.0,
+            **rate_comparison(updates, send_times),
             "goal_to_command_ms_p50": _pct_ms(st.goal_to_command_ns, 50),
             "goal_to_command_ms_p99": _pct_ms(st.goal_to_command_ns, 99),
             "rtt_ms_p50": _pct_ms(report["rtts_ns"], 50),

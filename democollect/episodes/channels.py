@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 import orjson
 
+from democollect.link.object_rows import ROW_FLOATS
 from democollect.resources import schemas_dir
 
 SCHEMA_DIR = schemas_dir() / "mcap"
@@ -39,6 +40,7 @@ START_FIELDS = (
     "backend",
     "headset",
     "headset_protocol",  # v1 or openvr (what the headset spoke when the episode started)
+    "link_security",  # paired, openvr bound to an address, or insecure (never the pairing code)
     "start_time_ns",
 )
 # ... and only at close (written with the start fields in a final record).
@@ -182,3 +184,20 @@ def validate_message(topic: str, message: Any) -> None:
         e = errors[0]
         where = ".".join(str(p) for p in e.absolute_path) or "(message)"
         raise ValueError(f"{topic} ({name}): {where}: {e.message}" + (f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""))
+
+
+# /objects/state of a scene tracked as one array (thousands of objects) is packed: `keys`
+# and `packed`, n rows of ROW_FLOATS little-endian float32 in base64 (streams.object_states).
+
+
+def object_state_entries(message: Any) -> list[dict[str, Any]]:
+    """The entries of an /objects/state message, either form, as the list form has them
+    ({key, pose, velocity, angular_velocity, visible}); KeyError / TypeError / ValueError if malformed."""
+    if "packed" not in message:
+        return list(message["objects"])
+    keys = message["keys"]
+    rows = np.frombuffer(base64.b64decode(message["packed"], validate=True), dtype="<f4").astype(float)
+    rows = rows.reshape(len(keys), ROW_FLOATS).tolist()
+    return [{"key": k, "pose": {"position": r[0:3], "orientation": r[3:7]}, "velocity": r[7:10],
+             "angular_velocity": r[10:13], "visible": True} for k, r in zip(keys, rows)]
+

@@ -10,9 +10,20 @@ as a new v1 session would. Datagrams it cannot place are counted as malformed. W
 `protocol="v1"` or `"openvr"` only that protocol is heard (the other counted malformed,
 and said once).
 
+`bandwidth_bits` caps what the station sends (link/bandwidth.py): `scene_budget()` tells
+the core how many object bytes the next update may carry.
+
 `on_notice` hears, once each: which protocol a headset speaks when it is first heard (or
 takes over), a headset speaking a protocol the station was told not to, and the
 openvr endpoint's warning when a scene outgrows the app's datagram.
+
+Security (docs/security.md): with a `pairing`, v1 datagrams must carry a valid tag
+(receiver.py), and a v1 headset takes the port over from an openvr one only with a
+datagram that verifies. The text protocol cannot authenticate: with `lock_openvr` (on by
+default when paired) the first openvr address heard is the only one ever heard in that
+protocol, for the life of the link; every other address is ignored (counted foreign).
+Once a paired v1 headset has been heard, no openvr datagram is heard at all: unauthenticated
+text never takes the robot from a paired headset.
 """
 
 from __future__ import annotations
@@ -22,16 +33,22 @@ from collections import deque
 from collections.abc import Callable
 from typing import Any
 
-from democollect.link.codec import MAGIC, VERSION
-from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
+from democollect.link.bandwidth import BandwidthCap
+from democollect.link.codec import HEADER_SIZE, MAGIC, VERSION
+from democollect.link.datagrams import Address, DatagramWire, OnWire
 from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
 from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.openvr_endpoint import OpenVRStationEndpoint
+from democollect.link.pairing import TAG_SIZE, Pairing
+from democollect.link.reopening_wire import ReopeningUdpWire
+from democollect.link.scene_budget import OPENVR_BUDGET, V1_BUDGET, V1_FIXED_BYTES, SceneBudget
 from democollect.link.stats import LinkStats
 
 PROTOCOLS = ("auto", "v1", "openvr")
 PROTOCOL_NAMES = {"v1": "democollect v1 (binary)", "openvr": "the reference app's text protocol (openvr)"}
 _V1_START = MAGIC + bytes([VERSION])
+_OPENVR_FIXED = 200  # the index and _hand lines of a text update, a generous bound
 
 
 def sniff(datagram: bytes) -> str | None:
@@ -61,12 +78,19 @@ class _SniffingWire:
     def recv(self) -> tuple[bytes, Address] | None:
         if self.pending:
             return self.pending.popleft()
-        got = self._wire.recv()
-        if got is not None:
+        while True:
+            got = self._wire.recv()
+            if got is None:
+                return None
             kind = sniff(got[0])
-            if kind is not None and kind != self.protocol and self._link._switch_to(kind, got):
+            if kind is None or kind == self.protocol:
+                return got
+            verdict = self._link._switch_to(kind, got)
+            if verdict == "switch":
                 return None  # the rest goes to the other protocol's endpoint
-        return got
+            if verdict == "pass":
+                return got  # the endpoint in use drops it (counted malformed)
+            # "dropped": counted by the link already; read on
 
     def send(self, data: bytes, peer: Address) -> None:
         self._wire.send(data, peer)
@@ -99,12 +123,15 @@ class StationLink(OnWire):
         time_ns: Callable[[], int] = time.time_ns,
         session_takeover_s: float = 0.5,
         rcvbuf: int = 1 << 20,
+        pairing: Pairing | None = None,
+        lock_openvr: bool | None = None,
+        bandwidth_bits: float | None = None,
     ) -> None:
         if protocol not in PROTOCOLS:
             raise ValueError(f"protocol must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
         if wire is None:
             try:
-                wire = UdpWire(host, port, rcvbuf=rcvbuf)
+                wire = ReopeningUdpWire(host, port, rcvbuf=rcvbuf)  # a socket error does not end the link
             except OSError as e:
                 raise LinkBindError.from_os_error(e, host, port) from None
         self._wire = wire
@@ -118,6 +145,11 @@ class StationLink(OnWire):
         self._switch: tuple[str, tuple[bytes, Address]] | None = None
         self._said: set[str] = set()
         self._heard: str | None = None  # the protocol last announced as heard
+        self.pairing = pairing
+        self.lock_openvr = pairing is not None if lock_openvr is None else lock_openvr
+        self.openvr_bound: Address | None = None  # the one openvr headset address heard (lock_openvr)
+        self._paired_heard = False  # a paired v1 headset was heard: openvr is shut out (lock_openvr)
+        self.cap = BandwidthCap(bandwidth_bits, clock=clock) if bandwidth_bits else None
         if protocol != "auto":
             self._start(protocol, None)
 
@@ -127,6 +159,42 @@ class StationLink(OnWire):
     def protocol(self) -> str | None:
         """The protocol of the current headset ("v1", "openvr"), None before one is heard (auto)."""
         return self._heard if self._heard is not None else (None if self.requested == "auto" else self.requested)
+
+    @property
+    def wire(self) -> DatagramWire:
+        """The port's datagram wire (a ReopeningUdpWire unless one was given)."""
+        return self._wire
+
+    @property
+    def secure(self) -> bool:
+        """Whether v1 headsets must pair (a tag on every datagram)."""
+        return self.pairing is not None
+
+    def security_lines(self) -> list[str]:
+        """What the station says at start about who may drive (the code itself is shown apart)."""
+        lines = []
+        if self.requested != "openvr":
+            lines.append("v1 headsets must pair with the code shown: datagrams without a valid tag are dropped"
+                         if self.secure else
+                         "INSECURE (--insecure): pairing is off; any machine that reaches this port can drive the robot")
+        if self.requested != "v1":
+            lines.append("the reference app's text protocol (openvr) cannot authenticate: " + (
+                "the station takes goals only from the first openvr headset address it hears and ignores all others "
+                "(and none at all once a paired v1 headset has been heard)"
+                if self.lock_openvr else "any address takes over after the current headset goes quiet"))
+        return lines
+
+    def security_status(self) -> str:
+        """One line for the status view: paired, bound to an openvr address, or insecure."""
+        if self._heard == "openvr" or self.requested == "openvr":
+            if self.lock_openvr:
+                bound = self.openvr_bound
+                return ("openvr: bound to {}:{}, other addresses ignored".format(*bound) if bound
+                        else "openvr: binds to the first headset address heard")
+            return "openvr: unauthenticated, takeover after silence"
+        if not self.secure:
+            return "INSECURE: pairing off"
+        return f"paired (code {self.pairing.code})"  # type: ignore[union-attr]
 
     @property
     def endpoint(self) -> StationEndpoint | OpenVRStationEndpoint | None:
@@ -146,6 +214,8 @@ class StationLink(OnWire):
             self._switch = None
             self._start(kind, first)
             frames += self._active.poll()
+        if frames and self._active.protocol == "v1" and self.pairing is not None:
+            self._paired_heard = True
         if frames and self._heard != self._active.protocol:
             self._heard = self._active.protocol
             peer = self.stats.peer
@@ -154,8 +224,37 @@ class StationLink(OnWire):
         return frames
 
     def send(self, msg: StationUpdate) -> int:
-        """Send to the headset in its protocol (0 before one is heard)."""
-        return 0 if self._active is None else self._active.send(msg)
+        """Send to the headset in its protocol (0 before one is heard); the bytes count against the cap."""
+        if self._active is None:
+            return 0
+        sent = self._active.send(msg)
+        if self.cap is not None:
+            self.cap.spend(sent)
+        return sent
+
+    def scene_budget(self) -> SceneBudget:
+        """The object budget of the next update: the protocol's message, less under the bandwidth cap."""
+        openvr = self.protocol == "openvr"
+        budget = OPENVR_BUDGET if openvr else V1_BUDGET
+        if self.cap is None:
+            return budget
+        tokens = self.cap.available()
+        if not openvr:  # v1 spends a 28-byte header (and, paired, a 16-byte tag) on every 1200 bytes of payload
+            overhead = HEADER_SIZE + (TAG_SIZE if self.pairing is not None else 0)
+            tokens = tokens * MAX_FRAGMENT_PAYLOAD // (MAX_FRAGMENT_PAYLOAD + overhead)
+        return budget.capped(tokens - (_OPENVR_FIXED if openvr else V1_FIXED_BYTES))
+
+    def take_link_events(self) -> list[tuple[str, str]]:
+        """(event, detail) of the wire since the last call: its socket failing and being reopened
+        (link/reopening_wire.py; none for other wires). Each is also said to `on_notice`."""
+        take = getattr(self._wire, "take_events", None)
+        if take is None:
+            return []
+        events = take()
+        self.stats.socket_errors = getattr(self._wire, "errors", 0)
+        for event, detail in events:
+            self._notice(f"link {event.replace('_', ' ')}: {detail}")
+        return events
 
     def wait_readable(self, timeout_s: float) -> bool:
         """Block up to `timeout_s` for input."""
@@ -189,24 +288,48 @@ class StationLink(OnWire):
         options = dict(self._options[kind])
         if kind == "v1":
             self._active = StationEndpoint(wire=wire, stats=self.stats, clock=self._clock, time_ns=self._time_ns,
-                                           session_takeover_s=self.session_takeover_s, **options)
+                                           session_takeover_s=self.session_takeover_s, pairing=self.pairing, **options)
         else:
             options.setdefault("on_notice", self._notice)
             self._active = OpenVRStationEndpoint(wire=wire, stats=self.stats, clock=self._clock,
-                                                 session_takeover_s=self.session_takeover_s, **options)
+                                                 session_takeover_s=self.session_takeover_s,
+                                                 bound=self.openvr_bound if self.lock_openvr else None,
+                                                 lock_first=self.lock_openvr, on_bound=self._openvr_bound, **options)
 
-    def _switch_to(self, kind: str, got: tuple[bytes, Address]) -> bool:
-        """Whether to switch to `kind` for datagram `got` (the endpoint in use drops it otherwise)."""
+    def _openvr_bound(self, address: Address) -> None:
+        self.openvr_bound = address
+        self._notice(f"openvr: the text protocol cannot authenticate; goals now come only from {address[0]}:"
+                     f"{address[1]}, the first headset heard, and every other address is ignored until the "
+                     f"station restarts")
+
+    def _switch_to(self, kind: str, got: tuple[bytes, Address]) -> str:
+        """For datagram `got` of protocol `kind`: "switch" to it, "pass" it to the endpoint in use
+        (which drops it as malformed), or "dropped" (counted here: it fails pairing)."""
         if self.requested != "auto":
             self._say_once(f"wrong:{kind}", f"a headset at {got[1][0]}:{got[1][1]} speaks {PROTOCOL_NAMES[kind]}, "
                                             f"but this station was started with --protocol {self.requested}: "
                                             f"its datagrams are dropped (use --protocol auto)")
-            return False
+            return "pass"
+        if kind == "v1" and self.pairing is not None:
+            _, why = self.pairing.open(got[0])
+            if why != "ok":  # an unpaired v1 sender never takes the port from an openvr headset
+                st = self.stats
+                st.received += 1
+                st.bytes_in += len(got[0])
+                setattr(st, why, getattr(st, why) + 1)
+                return "dropped"
+        if kind == "openvr" and self.lock_openvr and (self.openvr_bound not in (None, (got[1][0], got[1][1]))
+                                                      or (self.openvr_bound is None and self._paired_heard)):
+            # unauthenticated text never takes over from a paired headset, nor from the bound address
+            self.stats.received += 1
+            self.stats.bytes_in += len(got[0])
+            self.stats.foreign += 1
+            return "dropped"
         last = self.stats.last_receive_time
         if last is not None and self._clock() - last < self.session_takeover_s:
-            return False  # the current headset is live: the other one waits (counted malformed)
+            return "pass"  # the current headset is live: the other one waits (counted malformed)
         self._switch = (kind, got)
-        return True
+        return "switch"
 
     def _say_once(self, key: str, text: str) -> None:
         if key not in self._said:
