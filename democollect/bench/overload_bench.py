@@ -98,11 +98,12 @@ class _Snapshot:
     bytes_out: int
     records: int
     objects: int
+    ticks: int  # control ticks so far
 
     @classmethod
-    def take(cls, station: Any) -> "_Snapshot":
+    def take(cls, station: Any, ticks: int) -> "_Snapshot":
         totals = station.sync.totals
-        return cls(time.monotonic(), station.transport.stats.bytes_out, totals.records, totals.objects)
+        return cls(time.monotonic(), station.transport.stats.bytes_out, totals.records, totals.objects, ticks)
 
 
 def _milestones(max_objects: int) -> list[int]:
@@ -152,7 +153,7 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         station.sync.descriptors = scene.descriptors  # shared: every spawned block is described
         recorder = Recorder(Path(record_dir) / time.strftime(f"overload_{protocol}_{max_objects}_%Y%m%d_%H%M%S.mcap"),
                             {"task": recipe.name}) if record_dir else None
-        applied = _AppliedGoals(McapTap(recorder, recipe) if recorder is not None else None)
+        applied = _AppliedGoals(McapTap(recorder, recipe, descriptors=scene.descriptors) if recorder is not None else None)
         station.begin_recording(applied)  # type: ignore[arg-type]
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))
         port = station.transport.address[1]
@@ -179,10 +180,10 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
                 settle_end = hold_end - hold_s + SETTLE_S
                 while time.monotonic() < settle_end:
                     station.step(settle_end)
-                first = _Snapshot.take(station)
+                first = _Snapshot.take(station, applied.ticks)
                 while time.monotonic() < hold_end:
                     station.step(hold_end)
-                windows.append((target, first, _Snapshot.take(station)))
+                windows.append((target, first, _Snapshot.take(station, applied.ticks)))
         except Exception as e:  # noqa: BLE001 - the test counts any failure and reports it
             errors += 1
             error = f"{type(e).__name__}: {e}"
@@ -280,6 +281,7 @@ def _count_figures(target: int, a: _Snapshot, b: _Snapshot, update_times: np.nda
     return {
         "objects": target,
         "rate_hz_mean": rate_mean,
+        "control_ticks_per_s": (b.ticks - a.ticks) / dt,
         "rate_hz_p1_low": rate_low,
         "headset_rate_hz_mean": h_mean,
         "headset_rate_hz_p1_low": h_low,

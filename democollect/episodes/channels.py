@@ -10,6 +10,7 @@ text as Foxglove's JSON encoding of `bytes` fields expects.
 from __future__ import annotations
 
 import base64
+import binascii
 import re
 from functools import lru_cache
 from typing import Any
@@ -153,8 +154,29 @@ def encode_message(message: Any) -> bytes:
     """JSON bytes of a message (orjson; numpy, dataclasses and bytes as described above).
 
     Raises TypeError for a value that has no JSON form. NaN and infinities become null.
+    A packed /objects/state ({"keys": list, "packed": bytes}) takes `_encode_packed_states`.
     """
+    if type(message) is dict and len(message) == 2 and type(message.get("packed")) is bytes:
+        keys = message.get("keys")
+        if type(keys) is list:
+            return _encode_packed_states(keys, message["packed"])
     return orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
+
+
+# The JSON of the last key list seen, and that list (kept so its id stays its own): the
+# scene's key list is a new list whenever an object comes or goes (streams.pack_object_rows),
+# so 10,000 keys are encoded once per change, not at every tick.
+_packed_keys_cache: tuple[list[str], bytes] | None = None
+
+
+def _encode_packed_states(keys: list[str], packed: bytes) -> bytes:
+    """The JSON of a packed /objects/state, as `orjson.dumps` gives it: the keys' JSON reused while
+    the key list is the same list object, the rows one base64 call; no Python work per object."""
+    global _packed_keys_cache
+    cached = _packed_keys_cache
+    if cached is None or cached[0] is not keys:
+        cached = _packed_keys_cache = (keys, orjson.dumps(keys))
+    return b"".join((b'{"keys":', cached[1], b',"packed":"', binascii.b2a_base64(packed, newline=False), b'"}'))
 
 
 def decode_message(data: bytes) -> Any:

@@ -27,6 +27,7 @@ PoseLike = Pose | Mapping[str, Any] | Sequence[float] | np.ndarray
 
 # Foxglove.SceneEntityDeletionType.MATCHING_ID
 _DELETE_MATCHING_ID = 0
+_IDENTITY_POSE = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
 _PRIMITIVE_FIELDS = ("arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models")
 
 
@@ -161,11 +162,13 @@ def cube_entity(
     color: Sequence[float],
     name: str | None = None,
     frame_id: str = WORLD_FRAME,
+    frame_locked: bool = False,
 ) -> dict[str, Any]:
-    """A foxglove.SceneEntity holding one cube for an object (pose in `frame_id`, size m, RGBA 0..1)."""
+    """A foxglove.SceneEntity holding one cube for an object (pose in `frame_id`, size m, RGBA 0..1;
+    `frame_locked`: it follows `frame_id` as /tf moves it)."""
     cube = {"pose": _foxglove_pose(pose), "size": _vector3(size), "color": _color(color)}
     meta = {"key": key} | ({"name": name} if name else {})
-    return _entity(t_ns, object_entity_id(key), frame_id, [cube], frame_locked=False, metadata=meta)
+    return _entity(t_ns, object_entity_id(key), frame_id, [cube], frame_locked=frame_locked, metadata=meta)
 
 
 def gripper_entity(
@@ -207,6 +210,13 @@ def scene_update(
     entities = [
         cube_entity(t_ns, str(o["key"]), o["pose"], o["size"], o["color"], o.get("name"), frame_id) for o in objects
     ]
+    return scene_update_of(t_ns, entities, deleted_keys, gripper_width)
+
+
+def scene_update_of(t_ns: int, entities: list[dict[str, Any]], deleted_keys: Iterable[str] = (),
+                    gripper_width: float | None = None) -> dict[str, Any]:
+    """A foxglove.SceneUpdate of ready `entities`, deletions for `deleted_keys`, and the gripper."""
+    entities = list(entities)
     if gripper_width is not None:
         entities.append(gripper_entity(t_ns, gripper_width))
     deletions = [
@@ -254,3 +264,49 @@ def image_data(message: Mapping[str, Any]) -> bytes:
     if isinstance(data, str):
         return base64.b64decode(data)
     return bytes(data)
+
+
+# --- a scene tracked as one array (vision.object_table.ObjectTable): no per-object numpy ---
+
+
+def table_transforms(t_ns: int, keys: Sequence[str], rows: np.ndarray,
+                     world_frame: str = WORLD_FRAME) -> list[dict[str, Any]]:
+    """foxglove.FrameTransform world -> object/<key> of each key, from its row (position 3,
+    quaternion 4, ...): what `frame_transform` gives for each, built from one `tolist()`."""
+    ts = time_msg(t_ns)
+    return [
+        {"timestamp": ts, "parent_frame_id": world_frame, "child_frame_id": object_frame(k),
+         "translation": {"x": r[0], "y": r[1], "z": r[2]}, "rotation": {"x": r[3], "y": r[4], "z": r[5], "w": r[6]}}
+        for k, r in zip(keys, np.asarray(rows, dtype=float)[:, 0:7].tolist())
+    ]
+
+
+class TableCubes:
+    """The cube entities of a table's objects, each drawn in its object's frame (`object/<key>`,
+    locked to it, so /tf moves it) - an entity that never changes, built once per key and reused,
+    so a message of 500 objects costs 500 look-ups. The identity pose keeps the cube where
+    `cube_entity` in the world frame would put it."""
+
+    def __init__(self) -> None:
+        self._entities: dict[str, dict[str, Any]] = {}
+
+    def entities(self, t_ns: int, keys: Sequence[str], described: Mapping[str, Any]) -> list[dict[str, Any]]:
+        """A cube entity for each key in `described` (key -> a descriptor with `size`, `color`, `name`,
+        such as link.messages.ObjectDescriptor); `t_ns` stamps the entities built now."""
+        out = []
+        cache = self._entities
+        for k in keys:
+            entity = cache.get(k)
+            if entity is None:
+                d = described.get(k)
+                if d is None:
+                    continue
+                entity = cache[k] = cube_entity(t_ns, k, _IDENTITY_POSE, d.size, d.color, d.name or None,
+                                                object_frame(k), frame_locked=True)
+            out.append(entity)
+        return out
+
+    def forget(self, keys: Iterable[str]) -> None:
+        """Drop the entities of keys that left the scene."""
+        for k in keys:
+            self._entities.pop(k, None)

@@ -9,6 +9,8 @@ counters once a second.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from democollect import streams
 from democollect.core.descriptors import object_descriptors
 from democollect.core.tap import RecordingStart, RobotSample
@@ -30,9 +32,13 @@ LINK_STATS_INTERVAL_S = 1.0
 class McapTap:
     """A RecordingTap writing the recording channels to `sink`."""
 
-    def __init__(self, sink: RecordSink, recipe: Recipe, cameras: CameraSource | None = None) -> None:
+    def __init__(self, sink: RecordSink, recipe: Recipe, cameras: CameraSource | None = None,
+                 descriptors: Mapping[str, ObjectDescriptor] | None = None) -> None:
+        """`descriptors`: key -> looks of the objects (default: the recipe's); a scene that grows
+        (the overload bench's) passes its own, shared, so objects added later are described."""
         self.sink = sink
-        self._descriptors: dict[str, ObjectDescriptor] = object_descriptors(recipe)
+        self._descriptors: Mapping[str, ObjectDescriptor] = (object_descriptors(recipe) if descriptors is None
+                                                             else descriptors)
         self._cameras = cameras
         self._camera_specs = cameras.specs if cameras is not None else {}
         self._next_camera: dict[str, float] = {name: 0.0 for name in self._camera_specs}
@@ -41,6 +47,7 @@ class McapTap:
         self._known_keys: set[str] = set()
         self._table_keys: list[str] | None = None  # the key list of the last ObjectTable seen
         self._scene_deletes: list[str] = []
+        self._table_cubes = fox.TableCubes()
 
     # --- RecordingTap ---------------------------------------------------------------------
 
@@ -121,6 +128,10 @@ class McapTap:
         cams = {name: camera_model.camera_in_world(spec, robot.ee_pose) for name, spec in self._camera_specs.items()}
         if len(objects) > FOXGLOVE_MAX_OBJECTS:  # a scene of thousands: the viewer gets the first ones
             objects = objects[:FOXGLOVE_MAX_OBJECTS]
+        rows = getattr(objects, "rows", None)
+        if rows is not None:  # an ObjectTable: built from its array, no ObjectState per object
+            self._foxglove_table(t_ns, robot, objects.keys, rows, cams)  # type: ignore[attr-defined]
+            return
         self.sink.log(ch.TF, fox.frame_transforms(t_ns, robot.ee_pose, objects, cams), t_ns)
         shown = []
         for s in objects:
@@ -128,6 +139,16 @@ class McapTap:
             if d is not None and s.visible:
                 shown.append({"key": s.key, "pose": s.pose, "size": d.size, "color": d.color, "name": d.name})
         self.sink.log(ch.SCENE, fox.scene_update(t_ns, shown, self._scene_deletes, robot.gripper_width), t_ns)
+        self._scene_deletes = []
+
+    def _foxglove_table(self, t_ns: int, robot: RobotSample, keys: list[str], rows, cams: dict) -> None:  # type: ignore[no-untyped-def]
+        tf = fox.frame_transforms(t_ns, robot.ee_pose, (), cams)
+        at = 0 if robot.ee_pose is None else 1  # after ee, before the cameras
+        tf["transforms"][at:at] = fox.table_transforms(t_ns, keys, rows)
+        self.sink.log(ch.TF, tf, t_ns)
+        self._table_cubes.forget(self._scene_deletes)
+        entities = self._table_cubes.entities(t_ns, keys, self._descriptors)
+        self.sink.log(ch.SCENE, fox.scene_update_of(t_ns, entities, self._scene_deletes, robot.gripper_width), t_ns)
         self._scene_deletes = []
 
     def _capture_cameras(self, now: float, t_ns: int) -> None:

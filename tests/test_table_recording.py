@@ -1,0 +1,90 @@
+"""The recording of a scene tracked as one array (an ObjectTable) takes no per-object Python work on
+the loop thread and writes the same messages: /objects/state packed (its JSON as orjson gives it),
+/tf with a transform per shown object, /scene with cubes locked to the objects' frames."""
+
+from __future__ import annotations
+
+import numpy as np
+import orjson
+
+from democollect.bench.kinematic_scene import KinematicScene
+from democollect.bench.latency_bench import recipe_with_objects
+from democollect.core.tap import RobotSample
+from democollect.episodes import channels as ch
+from democollect.episodes import foxglove as fox
+from democollect.episodes.mcap_tap import FOXGLOVE_MAX_OBJECTS, McapTap
+from democollect.geometry import Pose
+from democollect.streams import object_states
+
+
+class _ListSink:
+    def __init__(self) -> None:
+        self.messages: list[tuple[str, dict]] = []
+
+    def log(self, topic: str, message: dict, log_time_ns: int, publish_time_ns: int | None = None) -> None:
+        self.messages.append((topic, message))
+
+    def last(self, topic: str) -> dict:
+        return [m for t, m in self.messages if t == topic][-1]
+
+
+def _scene(n: int) -> KinematicScene:
+    kin = KinematicScene(np.array([0.3, -0.3, 0.0]), np.array([0.7, 0.3, 0.4]), seed=3)
+    kin.spawn(n)
+    return kin
+
+
+def test_packed_states_encode_as_orjson_would_and_follow_a_new_key_list() -> None:
+    kin = _scene(7)
+    msg = object_states(kin.update(0.0))
+    plain = orjson.dumps({"keys": msg["keys"], "packed": ch._default(msg["packed"])})
+    assert ch.encode_message(msg) == plain
+    kin.spawn(2)  # a new key list: the cached keys' JSON must not be reused
+    msg2 = object_states(kin.update(0.1))
+    decoded = ch.decode_message(ch.encode_message(msg2))
+    assert decoded["keys"] == kin.keys and len(ch.object_state_entries(decoded)) == 9
+    ch.validate_message(ch.OBJECT_STATES, msg2)
+
+
+def _robot() -> RobotSample:
+    return RobotSample(Pose.trusted(np.array([0.5, 0.0, 0.3]), np.array([0.0, 0.0, 0.0, 1.0])), 0.04,
+                       np.zeros(7), np.zeros(7))
+
+
+def test_tf_and_scene_of_a_table_match_the_per_object_path_and_validate() -> None:
+    kin = _scene(FOXGLOVE_MAX_OBJECTS + 20)
+    recipe = recipe_with_objects(1)
+    table = kin.update(0.0)
+    fast, slow = _ListSink(), _ListSink()
+    for sink, objects in ((fast, table), (slow, list(table))):  # a list of ObjectState takes the per-object path
+        tap = McapTap(sink, recipe, descriptors=kin.descriptors)  # every block described, as in the bench
+        tap.tick(1.0, 1_000_000_000, _robot(), objects, {})
+    tf_fast, tf_slow = fast.last(ch.TF)["transforms"], slow.last(ch.TF)["transforms"]
+    assert [t["child_frame_id"] for t in tf_fast] == [t["child_frame_id"] for t in tf_slow]
+    assert len(tf_fast) == FOXGLOVE_MAX_OBJECTS + 1  # ee and the first objects
+    for a, b in zip(tf_fast, tf_slow):
+        assert a["parent_frame_id"] == b["parent_frame_id"] and a["timestamp"] == b["timestamp"]
+        assert np.allclose(list(a["translation"].values()), list(b["translation"].values()))
+        assert np.allclose(list(a["rotation"].values()), list(b["rotation"].values()))
+    cubes = [e for e in fast.last(ch.SCENE)["entities"] if e["id"].startswith("object/")]
+    world = {e["id"]: e for e in slow.last(ch.SCENE)["entities"]}
+    assert [e["id"] for e in cubes] == [fox.object_entity_id(k) for k in table.keys[:FOXGLOVE_MAX_OBJECTS]]
+    for e in cubes:  # drawn in the object's own frame, which /tf moves
+        assert e["frame_locked"] and e["frame_id"] == e["id"]
+        assert e["cubes"][0]["size"] == world[e["id"]]["cubes"][0]["size"]
+        assert e["cubes"][0]["color"] == world[e["id"]]["cubes"][0]["color"]
+    for topic in (ch.TF, ch.SCENE, ch.OBJECT_STATES):
+        ch.validate_message(topic, fast.last(topic))
+
+
+def test_a_deleted_object_leaves_the_table_scene() -> None:
+    kin = _scene(5)
+    sink = _ListSink()
+    tap = McapTap(sink, recipe_with_objects(1), descriptors=kin.descriptors)
+    table = kin.update(0.0)
+    tap.tick(1.0, 1_000_000_000, _robot(), table, {})
+    smaller = type(table)(table.keys[1:], table.rows[1:])
+    tap.tick(2.0, 2_000_000_000, _robot(), smaller, {})
+    scene = sink.last(ch.SCENE)
+    assert [d["id"] for d in scene["deletions"]] == [fox.object_entity_id(table.keys[0])]
+    assert fox.object_entity_id(table.keys[0]) not in {e["id"] for e in scene["entities"]}
