@@ -289,3 +289,20 @@ def test_real_full_filesystem(tiny_tmpfs: Path, tmp_path: Path) -> None:
     ep = read_episode(out.output)
     seqs = [m["seq"] for _, m in ep.topic(ch.HEADSET_GOAL)]
     assert seqs == list(range(len(seqs))) and seqs
+
+
+def test_an_open_recorder_shortens_the_switch_interval_until_the_last_one_closes(tmp_path: Path) -> None:
+    import sys
+
+    from democollect.episodes.recorder import SWITCH_INTERVAL_S
+
+    before = sys.getswitchinterval()
+    assert before > SWITCH_INTERVAL_S  # Python's default, 5 ms
+    a = Recorder(tmp_path / "a.mcap", {"task": "t"})
+    b = Recorder(tmp_path / "b.mcap", {"task": "t"})
+    assert sys.getswitchinterval() == pytest.approx(SWITCH_INTERVAL_S)
+    a.close()
+    a.close()  # a second close changes nothing
+    assert sys.getswitchinterval() == pytest.approx(SWITCH_INTERVAL_S)  # b is still open
+    b.close()
+    assert sys.getswitchinterval() == pytest.approx(before)

@@ -13,6 +13,14 @@ Failures end the recording, never the loop:
 - write error (disk full, I/O error): writing stops at once, `error` says what
   happened; the file keeps every flushed chunk and `recover` makes it complete.
 The caller polls `failed` (cheap) and ends the episode / holds the robot.
+
+The writer thread shares the interpreter lock with the station's loop. Python hands the lock
+to a waiting thread only every "switch interval" (5 ms by default), so a busy writer (a
+10,000-object scene is 0.75 MB of base64 JSON a tick) made the loop wait up to 5 ms after
+each of its system calls (select, sendto, recvfrom): at 10,000 objects it fell from 90 to
+under 60 ticks a second. While any Recorder is open the switch interval is at most
+`SWITCH_INTERVAL_S` (docs/recording.md has the figures), and it is restored when the last
+one closes.
 """
 
 from __future__ import annotations
@@ -21,6 +29,7 @@ import io
 import operator
 import os
 import queue
+import sys
 import threading
 import time
 from collections import Counter
@@ -47,6 +56,32 @@ _STOP = object()
 _MAX_TIME_NS = 2**63 - 1
 _COMPRESSION = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
 _BATCH = 256  # messages taken from the queue per wake-up
+SWITCH_INTERVAL_S = 0.001  # the interpreter's thread switch interval while recording (Python's default: 0.005)
+
+
+class _SwitchInterval:
+    """Holds sys.getswitchinterval() at most SWITCH_INTERVAL_S while any recorder is open."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._users = 0
+        self._previous = 0.0
+
+    def acquire(self) -> None:
+        with self._lock:
+            if self._users == 0:
+                self._previous = sys.getswitchinterval()
+                sys.setswitchinterval(min(self._previous, SWITCH_INTERVAL_S))
+            self._users += 1
+
+    def release(self) -> None:
+        with self._lock:
+            self._users -= 1
+            if self._users == 0:
+                sys.setswitchinterval(self._previous)
+
+
+_switch_interval = _SwitchInterval()
 
 
 @dataclass(frozen=True)
@@ -164,6 +199,7 @@ class Recorder:
         self._last_t: int | None = None
 
         self._thread = threading.Thread(target=self._run, name=f"recorder:{self.path.name}", daemon=True)
+        _switch_interval.acquire()  # released in close
         self._thread.start()
 
     # ----------------------------------------------------------------- caller side
@@ -220,6 +256,7 @@ class Recorder:
         self._thread.join(None if deadline is None else max(0.0, deadline - time.monotonic()))
         if self._thread.is_alive():
             self._fail(f"the writer of {self.path} did not finish within {timeout_s} s (disk stuck?)")
+        _switch_interval.release()
         self._summary = RecordingSummary(
             path=self.path,
             complete=self._complete,
