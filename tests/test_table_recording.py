@@ -35,14 +35,14 @@ def _scene(n: int) -> KinematicScene:
 
 
 def test_packed_states_encode_as_orjson_would_and_follow_a_new_key_list() -> None:
-    kin = _scene(7)
+    kin = _scene(2000)  # 104 kB of rows: base64 in several pieces
     msg = object_states(kin.update(0.0))
     plain = orjson.dumps({"keys": msg["keys"], "packed": ch._default(msg["packed"])})
     assert ch.encode_message(msg) == plain
     kin.spawn(2)  # a new key list: the cached keys' JSON must not be reused
     msg2 = object_states(kin.update(0.1))
     decoded = ch.decode_message(ch.encode_message(msg2))
-    assert decoded["keys"] == kin.keys and len(ch.object_state_entries(decoded)) == 9
+    assert decoded["keys"] == kin.keys and len(ch.object_state_entries(decoded)) == 2002
     ch.validate_message(ch.OBJECT_STATES, msg2)
 
 

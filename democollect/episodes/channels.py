@@ -176,7 +176,14 @@ def _encode_packed_states(keys: list[str], packed: bytes) -> bytes:
     cached = _packed_keys_cache
     if cached is None or cached[0] is not keys:
         cached = _packed_keys_cache = (keys, orjson.dumps(keys))
-    return b"".join((b'{"keys":', cached[1], b',"packed":"', binascii.b2a_base64(packed, newline=False), b'"}'))
+    view = memoryview(packed)
+    # base64 in pieces (a multiple of 3 bytes each, so the pieces join into the whole's base64): each
+    # call is short, and the loop thread waiting for the interpreter lock gets it between them
+    pieces = [binascii.b2a_base64(view[i:i + _B64_PIECE], newline=False) for i in range(0, len(view), _B64_PIECE)]
+    return b"".join((b'{"keys":', cached[1], b',"packed":"', *pieces, b'"}'))
+
+
+_B64_PIECE = 3 * 16_384  # bytes of rows per base64 call (about 0.05 ms)
 
 
 def decode_message(data: bytes) -> Any:
