@@ -59,7 +59,8 @@ def test_tf_and_scene_of_a_table_match_the_per_object_path_and_validate() -> Non
     for sink, objects in ((fast, table), (slow, list(table))):  # a list of ObjectState takes the per-object path
         tap = McapTap(sink, recipe, descriptors=kin.descriptors)  # every block described, as in the bench
         tap.tick(1.0, 1_000_000_000, _robot(), objects, {})
-    tf_fast, tf_slow = fast.last(ch.TF)["transforms"], slow.last(ch.TF)["transforms"]
+    tf_fast = ch.decode_message(ch.encode_message(fast.last(ch.TF)))["transforms"]  # built when encoded
+    tf_slow = ch.decode_message(ch.encode_message(slow.last(ch.TF)))["transforms"]
     assert [t["child_frame_id"] for t in tf_fast] == [t["child_frame_id"] for t in tf_slow]
     assert len(tf_fast) == FOXGLOVE_MAX_OBJECTS + 1  # ee and the first objects
     for a, b in zip(tf_fast, tf_slow):

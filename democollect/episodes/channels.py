@@ -3,8 +3,9 @@
 Every message is JSON (orjson) with `jsonschema` schema encoding, the combination
 Foxglove reads natively. The encoder accepts what the station has at hand: numpy arrays
 and scalars, `geometry.Pose` and other dataclasses (serialised field by field, so a
-`Pose` becomes {"position": [...], "orientation": [...]}) and bytes, which become base64
-text as Foxglove's JSON encoding of `bytes` fields expects.
+`Pose` becomes {"position": [...], "orientation": [...]}), bytes, which become base64
+text as Foxglove's JSON encoding of `bytes` fields expects, and objects with a `to_message()`,
+which is called then (a message built off the loop thread, in the recorder's writer).
 """
 
 from __future__ import annotations
@@ -147,6 +148,9 @@ def _default(obj: Any) -> Any:
         return obj.tolist()  # non-contiguous or exotic dtype
     if isinstance(obj, (set, frozenset)):
         return sorted(obj)
+    to_message = getattr(obj, "to_message", None)
+    if callable(to_message):  # a message built when encoded (foxglove.TableFrameTransforms)
+        return to_message()
     raise TypeError(f"cannot encode {type(obj).__name__} as JSON")
 
 

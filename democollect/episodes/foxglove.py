@@ -281,6 +281,25 @@ def table_transforms(t_ns: int, keys: Sequence[str], rows: np.ndarray,
     ]
 
 
+class TableFrameTransforms:
+    """The foxglove.FrameTransforms of the ee, a table's objects and the cameras, built when it is
+    encoded (`to_message`, which channels.encode_message calls: in the recorder's writer thread)
+    rather than on the loop thread. `rows` (n, 7 or more) must not change afterwards."""
+
+    __slots__ = ("t_ns", "ee_pose", "keys", "rows", "cameras")
+
+    def __init__(self, t_ns: int, ee_pose: PoseLike | None, keys: Sequence[str], rows: np.ndarray,
+                 cameras: Mapping[str, PoseLike] | None = None) -> None:
+        self.t_ns, self.ee_pose, self.keys, self.rows, self.cameras = t_ns, ee_pose, keys, rows, cameras or {}
+
+    def to_message(self) -> dict[str, Any]:
+        """The message, as `frame_transforms` gives it: ee, then the objects, then the cameras."""
+        tf = frame_transforms(self.t_ns, self.ee_pose, (), self.cameras)
+        at = 0 if self.ee_pose is None else 1
+        tf["transforms"][at:at] = table_transforms(self.t_ns, self.keys, self.rows)
+        return tf
+
+
 class TableCubes:
     """The cube entities of a table's objects, each drawn in its object's frame (`object/<key>`,
     locked to it, so /tf moves it) - an entity that never changes, built once per key and reused,

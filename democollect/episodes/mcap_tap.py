@@ -142,10 +142,8 @@ class McapTap:
         self._scene_deletes = []
 
     def _foxglove_table(self, t_ns: int, robot: RobotSample, keys: list[str], rows, cams: dict) -> None:  # type: ignore[no-untyped-def]
-        tf = fox.frame_transforms(t_ns, robot.ee_pose, (), cams)
-        at = 0 if robot.ee_pose is None else 1  # after ee, before the cameras
-        tf["transforms"][at:at] = fox.table_transforms(t_ns, keys, rows)
-        self.sink.log(ch.TF, tf, t_ns)
+        # built in the writer thread, from a copy of the rows (a few kB)
+        self.sink.log(ch.TF, fox.TableFrameTransforms(t_ns, robot.ee_pose, keys, rows[:, 0:7].copy(), cams), t_ns)
         self._table_cubes.forget(self._scene_deletes)
         entities = self._table_cubes.entities(t_ns, keys, self._descriptors)
         self.sink.log(ch.SCENE, fox.scene_update_of(t_ns, entities, self._scene_deletes, robot.gripper_width), t_ns)
