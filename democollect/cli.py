@@ -497,11 +497,26 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
 @click.option("--only", type=click.Choice(["success", "all"]), default="success", show_default=True)
 @click.option("--keep-gappy", is_flag=True, help="keep episodes whose streams have gaps beyond the tolerance")
 @click.option("--overwrite", is_flag=True)
+@click.option("--render/--no-render", default=True, show_default=True,
+              help="re-render sim episodes' cameras at every frame from the recorded robot and object states "
+                   "(the default for sim episodes with cameras); --no-render keeps the recorded frames. "
+                   "Real-camera episodes always keep theirs")
+@click.option("--image-size", default=None, metavar="WxH", help="size of the re-rendered cameras, e.g. 224x224 "
+              "(default the recipe's)")
+@click.option("--camera", "cameras", multiple=True, metavar="NAME[=SPEC]",
+              help="an extra re-rendered viewpoint (repeatable): NAME, a recipe camera (e.g. tags), or "
+                   "'NAME={position: [x, y, z], look_at: [x, y, z]}' with any recipe camera field (up, fov_deg, "
+                   "width, height)")
+@click.option("--render-workers", default=None, type=click.IntRange(min=0),
+              help="render processes (default one per core; 0 renders in this process)")
 @click.option("--json", "as_json", is_flag=True)
-def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_json) -> None:
+def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, render, image_size, cameras,
+               render_workers, as_json) -> None:
     """Export recorded episodes as a LeRobot dataset."""
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     from democollect.export.lerobot_export import export_lerobot
+
+    options = _render_options(render, image_size, cameras, render_workers)
 
     bar = None
     if not as_json:
@@ -512,10 +527,11 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
         with bar:
             task_id = bar.add_task("exporting", total=None)
             summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                     keep_gappy=keep_gappy,
+                                     keep_gappy=keep_gappy, render=options,
                                      progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
     else:
-        summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite, keep_gappy=keep_gappy)
+        summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
+                                 keep_gappy=keep_gappy, render=options)
     data = summary.to_dict()
     if as_json:
         _echo_json(data)
@@ -529,6 +545,25 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, as_j
         click.echo(f"  skipped {s['path']}: {s['reason']}")
     click.echo("load it with:")
     click.echo(f"  {_load_snippet(data['repo_id'], Path(out))}")
+
+
+def _render_options(render: bool, image_size: str | None, cameras: tuple[str, ...], workers: int | None):  # noqa: ANN202
+    """export's re-rendering options (None: --no-render); a usage error for a malformed size or camera."""
+    from democollect.export.render import RenderOptions, parse_camera, parse_image_size
+
+    if not render:
+        if image_size or cameras:
+            raise click.UsageError("--image-size and --camera re-render cameras: they cannot go with --no-render")
+        return None
+    try:
+        size = parse_image_size(image_size) if image_size else None
+        extras = tuple(parse_camera(c) for c in cameras)
+    except ValueError as e:
+        raise click.UsageError(str(e)) from None
+    names = [e.name for e in extras]
+    if len(set(names)) != len(names):
+        raise click.UsageError(f"--camera: each extra viewpoint needs its own name (got {', '.join(names)})")
+    return RenderOptions(image_size=size, cameras=extras, workers=workers)
 
 
 def _load_snippet(repo_id: str, root: Path) -> str:
@@ -778,6 +813,71 @@ def bench_web_cmd(objects: int, duration: float, as_json: bool) -> None:
         rows += [(f"udp {k}", v) for k, v in result["udp"].items()]
         rows += [(k, v) for k, v in result.items() if "ratio" in k]
         _table("bench web", rows)
+
+
+@bench.command("faults")
+@click.option("--loss", default=0.1, show_default=True, type=click.FloatRange(0.0, 0.9), help="datagrams dropped, each way")
+@click.option("--reorder", default=0.05, show_default=True, type=click.FloatRange(0.0, 0.9),
+              help="datagrams held back so that later ones overtake them")
+@click.option("--duplicate", default=0.05, show_default=True, type=click.FloatRange(0.0, 0.9), help="datagrams sent twice")
+@click.option("--delay-ms", default=2.0, show_default=True, type=click.FloatRange(min=0.0), help="one-way delay")
+@click.option("--jitter-ms", default=4.0, show_default=True, type=click.FloatRange(min=0.0), help="plus uniform 0..jitter")
+@click.option("--reorder-ms", default=30.0, show_default=True, type=click.FloatRange(min=0.0),
+              help="how long a held-back datagram waits")
+@click.option("--outage-every", default=8.0, show_default=True, type=click.FloatRange(min=0.0),
+              help="mean seconds between blackouts of both ways (0: none)")
+@click.option("--outage-ms", default=400.0, show_default=True, type=click.FloatRange(min=0.0), help="each blackout's length")
+@click.option("--episodes", default=10, show_default=True, type=click.IntRange(min=1))
+@click.option("--task", default="stack_blocks", show_default=True)
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--time-limit", type=float, default=None, help="seconds an episode may take (default: the recipe's)")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
+              help="keep the recordings here (default: a temporary folder)")
+@click.option("--json", "as_json", is_flag=True)
+def bench_faults_cmd(loss: float, reorder: float, duplicate: float, delay_ms: float, jitter_ms: float, reorder_ms: float,
+                     outage_every: float, outage_ms: float, episodes: int, task: str, seed: int,
+                     time_limit: float | None, out_dir: str | None, as_json: bool) -> None:
+    """Scripted episodes recorded through a lossy relay (both ways); each file checked for stale goals and jumps."""
+    from democollect.bench.faults_bench import bench_faults
+    from democollect.link.fault_relay import FaultModel
+
+    try:
+        model = FaultModel(loss=loss, reorder=reorder, duplicate=duplicate, delay_s=delay_ms / 1000,
+                           jitter_s=jitter_ms / 1000, reorder_delay_s=reorder_ms / 1000,
+                           outage_every_s=outage_every if outage_ms > 0 else 0.0,
+                           outage_s=outage_ms / 1000 if outage_every > 0 else 0.0)
+        with _working("bench faults", enabled=not as_json):
+            result = bench_faults(model, episodes=episodes, task=task, seed=seed, time_limit_s=time_limit,
+                                  out_dir=Path(out_dir) if out_dir else None)
+    except ValueError as err:
+        raise DemocollectError(str(err)) from None
+    _bench_out("bench faults", result, as_json)
+
+
+@bench.command("fuzz")
+@click.option("--count", default=100_000, show_default=True, type=click.IntRange(min=1), help="datagrams to send")
+@click.option("--rate", "rate_hz", default=2000.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="at most this many a second")
+@click.option("--protocol", type=click.Choice(["v1", "openvr"]), default="v1", show_default=True,
+              help="what the real headset speaks (openvr: the station's text decoder reads every datagram)")
+@click.option("--engine", type=click.Choice(["random", "hypothesis"]), default="random", show_default=True,
+              help="who makes the datagrams: the mutations on a seeded PRNG, or hypothesis's engine (~10 ms each)")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--insecure", is_flag=True, help="fuzz a station without pairing: every v1 datagram reaches the decoder")
+@click.option("--json", "as_json", is_flag=True)
+def bench_fuzz_cmd(count: int, rate_hz: float, protocol: str, engine: str, seed: int, insecure: bool,
+                   as_json: bool) -> None:
+    """Random and mutated datagrams of both protocols at a running station beside a headset: crashes, commands, rate."""
+    try:
+        import hypothesis  # noqa: F401 - the fuzzer's generator
+    except ImportError:
+        raise DemocollectError("bench fuzz needs hypothesis: pip install hypothesis (or democollect[dev])") from None
+    from democollect.bench.fuzz_bench import bench_fuzz
+
+    with _working("bench fuzz", enabled=not as_json):
+        result = bench_fuzz(count=count, seed=seed, rate_hz=rate_hz, protocol=protocol, engine=engine,
+                            insecure=insecure)
+    _bench_out("bench fuzz", result, as_json)
 
 
 @bench.command("record")

@@ -3,13 +3,15 @@
 Every message is JSON (orjson) with `jsonschema` schema encoding, the combination
 Foxglove reads natively. The encoder accepts what the station has at hand: numpy arrays
 and scalars, `geometry.Pose` and other dataclasses (serialised field by field, so a
-`Pose` becomes {"position": [...], "orientation": [...]}) and bytes, which become base64
-text as Foxglove's JSON encoding of `bytes` fields expects.
+`Pose` becomes {"position": [...], "orientation": [...]}), bytes, which become base64
+text as Foxglove's JSON encoding of `bytes` fields expects, and objects with a `to_message()`,
+which is called then (a message built off the loop thread, in the recorder's writer).
 """
 
 from __future__ import annotations
 
 import base64
+import binascii
 import re
 from functools import lru_cache
 from typing import Any
@@ -146,6 +148,9 @@ def _default(obj: Any) -> Any:
         return obj.tolist()  # non-contiguous or exotic dtype
     if isinstance(obj, (set, frozenset)):
         return sorted(obj)
+    to_message = getattr(obj, "to_message", None)
+    if callable(to_message):  # a message built when encoded (foxglove.TableFrameTransforms)
+        return to_message()
     raise TypeError(f"cannot encode {type(obj).__name__} as JSON")
 
 
@@ -153,8 +158,36 @@ def encode_message(message: Any) -> bytes:
     """JSON bytes of a message (orjson; numpy, dataclasses and bytes as described above).
 
     Raises TypeError for a value that has no JSON form. NaN and infinities become null.
+    A packed /objects/state ({"keys": list, "packed": bytes}) takes `_encode_packed_states`.
     """
+    if type(message) is dict and len(message) == 2 and type(message.get("packed")) is bytes:
+        keys = message.get("keys")
+        if type(keys) is list:
+            return _encode_packed_states(keys, message["packed"])
     return orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
+
+
+# The JSON of the last key list seen, and that list (kept so its id stays its own): the
+# scene's key list is a new list whenever an object comes or goes (streams.pack_object_rows),
+# so 10,000 keys are encoded once per change, not at every tick.
+_packed_keys_cache: tuple[list[str], bytes] | None = None
+
+
+def _encode_packed_states(keys: list[str], packed: bytes) -> bytes:
+    """The JSON of a packed /objects/state, as `orjson.dumps` gives it: the keys' JSON reused while
+    the key list is the same list object, the rows one base64 call; no Python work per object."""
+    global _packed_keys_cache
+    cached = _packed_keys_cache
+    if cached is None or cached[0] is not keys:
+        cached = _packed_keys_cache = (keys, orjson.dumps(keys))
+    view = memoryview(packed)
+    # base64 in pieces (a multiple of 3 bytes each, so the pieces join into the whole's base64): each
+    # call is short, and the loop thread waiting for the interpreter lock gets it between them
+    pieces = [binascii.b2a_base64(view[i:i + _B64_PIECE], newline=False) for i in range(0, len(view), _B64_PIECE)]
+    return b"".join((b'{"keys":', cached[1], b',"packed":"', *pieces, b'"}'))
+
+
+_B64_PIECE = 3 * 16_384  # bytes of rows per base64 call (about 0.05 ms)
 
 
 def decode_message(data: bytes) -> Any:

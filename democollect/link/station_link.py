@@ -35,12 +35,13 @@ from typing import Any
 
 from democollect.link.bandwidth import BandwidthCap
 from democollect.link.codec import HEADER_SIZE, MAGIC, VERSION
-from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
+from democollect.link.datagrams import Address, DatagramWire, OnWire
 from democollect.link.endpoint import STATION_PORT, LinkBindError, StationEndpoint
 from democollect.link.messages import HeadsetFrame, StationUpdate
 from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.openvr_endpoint import OpenVRStationEndpoint
 from democollect.link.pairing import TAG_SIZE, Pairing
+from democollect.link.reopening_wire import ReopeningUdpWire
 from democollect.link.scene_budget import OPENVR_BUDGET, V1_BUDGET, V1_FIXED_BYTES, SceneBudget
 from democollect.link.stats import LinkStats
 
@@ -130,7 +131,7 @@ class StationLink(OnWire):
             raise ValueError(f"protocol must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
         if wire is None:
             try:
-                wire = UdpWire(host, port, rcvbuf=rcvbuf)
+                wire = ReopeningUdpWire(host, port, rcvbuf=rcvbuf)  # a socket error does not end the link
             except OSError as e:
                 raise LinkBindError.from_os_error(e, host, port) from None
         self._wire = wire
@@ -158,6 +159,11 @@ class StationLink(OnWire):
     def protocol(self) -> str | None:
         """The protocol of the current headset ("v1", "openvr"), None before one is heard (auto)."""
         return self._heard if self._heard is not None else (None if self.requested == "auto" else self.requested)
+
+    @property
+    def wire(self) -> DatagramWire:
+        """The port's datagram wire (a ReopeningUdpWire unless one was given)."""
+        return self._wire
 
     @property
     def secure(self) -> bool:
@@ -237,6 +243,18 @@ class StationLink(OnWire):
             overhead = HEADER_SIZE + (TAG_SIZE if self.pairing is not None else 0)
             tokens = tokens * MAX_FRAGMENT_PAYLOAD // (MAX_FRAGMENT_PAYLOAD + overhead)
         return budget.capped(tokens - (_OPENVR_FIXED if openvr else V1_FIXED_BYTES))
+
+    def take_link_events(self) -> list[tuple[str, str]]:
+        """(event, detail) of the wire since the last call: its socket failing and being reopened
+        (link/reopening_wire.py; none for other wires). Each is also said to `on_notice`."""
+        take = getattr(self._wire, "take_events", None)
+        if take is None:
+            return []
+        events = take()
+        self.stats.socket_errors = getattr(self._wire, "errors", 0)
+        for event, detail in events:
+            self._notice(f"link {event.replace('_', ' ')}: {detail}")
+        return events
 
     def wait_readable(self, timeout_s: float) -> bool:
         """Block up to `timeout_s` for input."""
