@@ -28,17 +28,23 @@ from democollect.episodes.channels import (
 )
 from democollect.episodes.foxglove import image_data
 from democollect.episodes.reader import Episode
-from democollect.export.features import ACTION_NAMES, PER_OBJECT, CameraShape, ExportLayout
+from democollect.export.features import ACTION_NAMES, PER_OBJECT, QUAT_REFERENCE, CameraShape, ExportLayout
+from democollect.export.instant import (
+    canonical_environment,
+    canonical_pose_rows,
+    command_row,
+    nominal_pose,
+    objects_row,
+    state_row,
+)
 from democollect.export.resample import (
     brackets,
-    continuous_quats,
     frame_times,
     hold,
     interpolate_quats,
     interpolate_vectors,
     seconds_to_ns,
 )
-from democollect.geometry import IDENTITY_QUAT
 from democollect.recipes import Recipe
 
 
@@ -130,23 +136,6 @@ def _is_whole_jpeg(data: bytes) -> bool:
     return len(data) > 4 and data[:2] == b"\xff\xd8" and b"\xff\xd9" in data[-64:]
 
 
-def _floats(value: Any, n: int) -> list[float]:
-    if not isinstance(value, (list, tuple)) or len(value) != n:
-        raise ValueError(f"expected {n} numbers")
-    out = [float(v) for v in value]  # raises for None / strings
-    if not all(map(math.isfinite, out)):
-        raise ValueError("non-finite number")
-    return out
-
-
-def _pose(p: Any) -> list[float]:
-    pos = _floats(p["position"], 3)
-    q = _floats(p["orientation"], 4)
-    if math.hypot(*q) < 1e-9:
-        raise ValueError("zero quaternion")
-    return pos + q
-
-
 def _parse(
     records: list[tuple[int, Any]], parse: Callable[[Any], Any], dropped: Counter, topic: str
 ) -> tuple[np.ndarray, list]:
@@ -162,23 +151,6 @@ def _parse(
     return np.asarray(times, dtype=np.int64)[order], [rows[i] for i in order]
 
 
-def _numbers(value: Any, n: int) -> list[Any]:
-    if not isinstance(value, list) or len(value) != n:
-        raise ValueError(f"expected {n} numbers")
-    return value
-
-
-def _state_row(n_joints: int) -> Callable[[Any], list[Any]]:
-    def row(m: Any) -> list[Any]:
-        p = m["ee_pose"]
-        return [
-            *_numbers(p["position"], 3), *_numbers(p["orientation"], 4), m["gripper_width"],
-            *_numbers(m["joint_positions"], n_joints),
-        ]
-
-    return row
-
-
 def _joint_mismatch(records: list[tuple[int, Any]], n_joints: int, backend: str) -> str | None:
     """Why no state fits when the recording's joint vectors are of another length than the backend's; else None."""
     lengths = Counter(
@@ -188,11 +160,6 @@ def _joint_mismatch(records: list[tuple[int, Any]], n_joints: int, backend: str)
         return None
     seen = ", ".join(str(n) for n, _ in lengths.most_common())
     return f"its {ROBOT_STATE} joint_positions have {seen} values; the recipe's {backend} backend has {n_joints} joints"
-
-
-def _command_row(m: Any) -> list[Any]:
-    p = m["pose"]
-    return [*_numbers(p["position"], 3), *_numbers(p["orientation"], 4), m["gripper_width"]]
 
 
 def _vector_rows(
@@ -229,13 +196,6 @@ def _vector_rows(
 
 def _all_numbers(row: list[Any]) -> bool:
     return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in row)
-
-
-def _objects_row(m: Any) -> dict[str, tuple[list[float], bool]]:
-    out = {}
-    for o in m["objects"]:
-        out[str(o["key"])] = (_pose(o["pose"]), bool(o["visible"]))
-    return out
 
 
 def _pause_mask(episode: Episode, grid: np.ndarray) -> np.ndarray:
@@ -299,13 +259,13 @@ def episode_frames(
     states = episode.topic(ROBOT_STATE)
     # A state whose joint vector is not of the layout's length (the backend's joints) is malformed.
     n_joints = layout.n_joints
-    st_t, st = _vector_rows(states, _state_row(n_joints), len(layout.state_names), dropped, ROBOT_STATE)
-    cmd_t, cmd = _vector_rows(episode.topic(ROBOT_COMMAND), _command_row, len(ACTION_NAMES), dropped, ROBOT_COMMAND)
+    st_t, st = _vector_rows(states, state_row(n_joints), len(layout.state_names), dropped, ROBOT_STATE)
+    cmd_t, cmd = _vector_rows(episode.topic(ROBOT_COMMAND), command_row, len(ACTION_NAMES), dropped, ROBOT_COMMAND)
     if st_t.size == 0:
         raise EpisodeSkip(_joint_mismatch(states, n_joints, recipe.robot.backend) or _missing(ROBOT_STATE, episode, dropped))
     if cmd_t.size == 0:
         raise EpisodeSkip(_missing(ROBOT_COMMAND, episode, dropped))
-    obj_t, obj_rows = _parse(episode.topic(OBJECT_STATES), _objects_row, dropped, OBJECT_STATES)
+    obj_t, obj_rows = _parse(episode.topic(OBJECT_STATES), objects_row, dropped, OBJECT_STATES)
     if layout.object_keys and obj_t.size == 0:
         raise EpisodeSkip(_missing(OBJECT_STATES, episode, dropped))
 
@@ -348,27 +308,30 @@ def episode_frames(
     pos = interpolate_vectors(st_t, st[:, 0:3], grid, tol)
     quat = interpolate_quats(st_t, st[:, 3:7], grid, tol)
     rest = interpolate_vectors(st_t, st[:, 7:], grid, tol)
-    state = np.hstack([pos.values, quat.values, rest.values])
+    state = canonical_pose_rows(np.hstack([pos.values, quat.values, rest.values]), 3, np.asarray(QUAT_REFERENCE))
     stale["state"] = pos.stale
 
     # Action: the command in force (sample and hold); a pause holds it legitimately.
     no_limit = np.iinfo(np.int64).max
     held = hold(cmd_t, grid, no_limit if tolerances.command_s is None else seconds_to_ns(tolerances.command_s))
     action = cmd[np.maximum(held.index, 0)].copy()
-    action[:, 3:7] = continuous_quats(action[:, 3:7], cmd[max(int(held.index[0]), 0), 3:7])
+    canonical_pose_rows(action, 3, np.asarray(QUAT_REFERENCE))
     stale["action"] = held.stale & ~(_pause_mask(episode, grid) & (held.index >= 0))
     if layout.hand:
         action = np.hstack([action, _hand_columns(episode, grid, dropped)])
 
-    environment = np.zeros((grid.size, PER_OBJECT * len(layout.object_keys)))
-    if layout.object_keys:
+    # Objects, then targets (recorded as static objects): pose and visible flag each.
+    environment = np.zeros((grid.size, PER_OBJECT * len(layout.entry_keys)))
+    if layout.entry_keys:
         tol = seconds_to_ns(tolerances.objects_s)
-        stale["objects"] = brackets(obj_t, grid, tol).stale
+        if layout.object_keys:
+            stale["objects"] = brackets(obj_t, grid, tol).stale
         last_msg = hold(obj_t, grid, tol).index  # the update in force: visibility
-        for j, key in enumerate(layout.object_keys):
+        for j, key in enumerate(layout.entry_keys):
             environment[:, PER_OBJECT * j : PER_OBJECT * (j + 1)] = _object_columns(
                 key, recipe, obj_t, obj_rows, grid, last_msg, tol
             )
+        canonical_environment(environment, layout, recipe)
 
     image_index = {}
     for cam in layout.cameras:
@@ -431,10 +394,7 @@ def _object_columns(
     poses = np.asarray([row[key][0] for row in obj_rows if key in row], dtype=float).reshape(-1, 7)
     out = np.zeros((grid.size, PER_OBJECT))
     if times.size == 0:
-        # Never reported: the recipe's nominal pose, flagged not visible.
-        nominal = recipe.object(key).pose.to_pose() if key in recipe.object_keys else None
-        out[:, 0:3] = nominal.position if nominal is not None else 0.0
-        out[:, 3:7] = nominal.orientation if nominal is not None else IDENTITY_QUAT
+        out[:, 0:7] = nominal_pose(recipe, key)  # never reported: the recipe's nominal pose, flagged not visible
         return out
     out[:, 0:3] = interpolate_vectors(times, poses[:, 0:3], grid, tol).values
     out[:, 3:7] = interpolate_quats(times, poses[:, 3:7], grid, tol).values

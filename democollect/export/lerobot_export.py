@@ -258,7 +258,7 @@ class _Dataset:
         try:
             for k in range(frames.n_frames):
                 frame: dict[str, Any] = {STATE: frames.state[k], ACTION: frames.action[k], "task": task}
-                if self.layout.object_keys:
+                if self.layout.entry_keys:
                     frame[ENVIRONMENT] = frames.environment[k]
                 for cam, key in cams:
                     image = frames.image(cam.name, k)

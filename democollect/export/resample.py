@@ -226,6 +226,23 @@ def continuous_quats(quats: np.ndarray, reference: np.ndarray | None = None) -> 
     return q
 
 
+def hemisphere_quats(quats: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """Flip signs so each quaternion lies in the hemisphere of `reference` (dot >= 0); rows normalised.
+
+    q and -q are the same rotation. Unlike `continuous_quats` the rule depends on the
+    quaternion alone, not on the ones before it, so every frame of every episode (and
+    the gym env's observation) follows the same rule. `reference` is (4,) or one per row.
+    """
+    q = np.array(quats, dtype=float).reshape(-1, 4)
+    if q.shape[0] == 0:
+        return q
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    ref = np.broadcast_to(np.asarray(reference, dtype=float).reshape(-1, 4), q.shape)
+    flip = np.sum(q * ref, axis=1) < 0.0
+    q[flip] = -q[flip]
+    return q
+
+
 def _as_rows(values: np.ndarray, n: int) -> np.ndarray:
     v = np.asarray(values, dtype=float)
     if v.ndim == 1:

@@ -102,9 +102,9 @@ class TeleopEnv(gymnasium.Env):
         return {"is_success": self.task.is_success(self.workcell.poses()), "time": self.workcell.time}
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        """New layout; with a seed the episode is a function of it (and later resets follow from it)."""
+        """The layout of `seed` (the workcell's `reset(seed)`, a recording's layout seed); without one, a drawn one."""
         super().reset(seed=seed)
-        self.workcell.reset(int(self.np_random.integers(2**31)))
+        self.workcell.reset(int(seed) if seed is not None else int(self.np_random.integers(2**31)))
         return self._obs(), self._info()
 
     def _goal(self, action: np.ndarray) -> tuple[Pose, float]:

@@ -1,4 +1,9 @@
-"""Gymnasium ids of the sim tasks; registered when democollect.sim is imported."""
+"""Gymnasium ids of the sim tasks; registered when democollect.sim is imported.
+
+`gymnasium.make(id)` gives the sim's own observation (`sim.envs.TeleopEnv`);
+`gymnasium.make(id, features="lerobot")` the export's features at the dataset's fps
+(`learning.env.LeRobotEnv`, docs/learning.md).
+"""
 
 from __future__ import annotations
 
@@ -14,4 +19,4 @@ def register_envs() -> None:
     """Register every democollect env id once (a second call changes nothing)."""
     for env_id, task in ENVS.items():
         if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point="democollect.sim.envs:TeleopEnv", kwargs={"task": task})
+            gymnasium.register(id=env_id, entry_point="democollect.learning.env:make_env", kwargs={"task": task})

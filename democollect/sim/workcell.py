@@ -213,6 +213,15 @@ class Workcell:
         """True when every success condition of the recipe holds now."""
         return self.task.is_success(self.poses())
 
+    def held_objects(self) -> list[str]:
+        """Keys of the objects the robot touches now (held, or pushed), in recipe order."""
+        return [key for key, body in self._object_ids.items()
+                if self.client.getContactPoints(bodyA=self.robot.body, bodyB=body)]
+
+    def is_released_success(self) -> bool:
+        """Success as a recording labels it: the conditions hold and the robot has let go (touches no object)."""
+        return self.is_success() and not self.held_objects()
+
     def success_details(self) -> list[str]:
         """One readable line per success condition (for reports)."""
         return self.task.success_details(self.poses())
