@@ -177,6 +177,42 @@ def sim_cmd(recipe: Recipe, objects: str, operator: str, episodes: int, seed: in
     click.echo(f"{result['successes']}/{result['episodes']} succeeded (success rate {result['success_rate']:.2f})")
 
 
+@main.command("eval")
+@_recipe_options
+@click.option("--policy", "policy_dir", required=True, type=click.Path(exists=True, file_okay=False, path_type=Path),
+              help="a `lerobot-train` output directory, one of its checkpoints, or its pretrained_model folder")
+@click.option("--episodes", default=50, show_default=True, type=click.IntRange(min=1))
+@click.option("--seed", default=None, type=int,
+              help="first layout seed (default: past every seed of the dataset the policy was trained on)")
+@click.option("--fps", default=None, type=click.IntRange(min=1), help="frames a second (default the recipe's record_fps)")
+@click.option("--images", is_flag=True, help="render the recipe's cameras for a policy that reads images")
+@click.option("--video", "video_dir", default=None, type=click.Path(file_okay=False, path_type=Path),
+              help="write one MP4 per episode here (the recipe's first camera)")
+@click.option("--out", "record_dir", default=None, type=click.Path(file_okay=False, path_type=Path),
+              help="also record each episode to OUT/<task>/ (MCAP, as `sim --out`)")
+@click.option("--device", default="cpu", show_default=True, help="torch device")
+@click.option("--time-limit", "time_limit_s", default=None, type=click.FloatRange(min=0, min_open=True),
+              help="episode time limit (s); default the recipe's")
+@click.option("--json", "as_json", is_flag=True, help="print one JSON object")
+def eval_cmd(recipe: Recipe, policy_dir: Path, episodes: int, seed: int | None, fps: int | None, images: bool,
+             video_dir: Path | None, record_dir: Path | None, device: str, time_limit_s: float | None,
+             as_json: bool) -> None:
+    """Run a trained LeRobot policy in the sim with the export's features; report its success rate."""
+    from democollect.learning.run_eval import run_eval
+
+    def say(line: str) -> None:
+        if not as_json:
+            click.echo(line)
+
+    result = run_eval(recipe, policy_dir, episodes, seed=seed, fps=fps, images=images, video_dir=video_dir,
+                      record_dir=record_dir, device=device, time_limit_s=time_limit_s, on_event=say)
+    if as_json:
+        _echo_json(result)
+        return
+    click.echo(f"{result['successes']}/{result['episodes']} succeeded (success rate {result['success_rate']:.2f}), "
+               f"mean {result['mean_steps']:.0f} steps, {result['wall_hits']} wall hits")
+
+
 # --- teleop / headset / record -------------------------------------------------------------
 
 

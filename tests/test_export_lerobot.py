@@ -143,9 +143,12 @@ def test_lerobot_loads_offline_with_the_right_counts_and_features(exported, reco
     f = ds.features
     assert f[STATE]["names"] == list(STATE_NAMES) and f[STATE]["shape"] == (15,)
     assert f[ACTION]["names"] == list(ACTION_NAMES) and f[ACTION]["shape"] == (8,)
-    assert f[ENVIRONMENT]["shape"] == (16,) and f[ENVIRONMENT]["names"][:8] == [
+    assert f[ENVIRONMENT]["shape"] == (32,) and f[ENVIRONMENT]["names"][:8] == [
         "block_1.x", "block_1.y", "block_1.z", "block_1.qx", "block_1.qy", "block_1.qz", "block_1.qw", "block_1.visible"
     ]
+    # The targets follow the objects: what the task's success depends on is in the features.
+    assert f[ENVIRONMENT]["names"][16:24] == [f"target_1.{n}" for n in ("x", "y", "z", "qx", "qy", "qz", "qw", "visible")]
+    assert f[ENVIRONMENT]["names"][24] == "target_2.x"
     assert f["observation.images.front"]["dtype"] == "video"
     assert f["observation.images.front"]["shape"] == (240, 320, 3)
     for key in (STATE, ACTION, ENVIRONMENT):
@@ -180,6 +183,11 @@ def test_frames_hold_the_recorded_values(exported, recorded) -> None:
         for q in (state[rows, 3:7], action[rows, 3:7], env[rows, 3:7]):
             assert np.all(np.sum(q[1:] * q[:-1], axis=1) > 0.9)
         assert env[rows, 15].min() == 0.0 and env[rows, 15].max() == 1.0
+        # Targets: where the recording put them, visible, in every frame.
+        for j, key in enumerate(("target_1", "target_2")):
+            cols = env[rows, 16 + 8 * j:24 + 8 * j]
+            np.testing.assert_allclose(cols[:, 0:3], np.tile(truth.targets[key][:3], (rows.size, 1)), atol=1e-6)
+            assert _same_rotation(cols[0, 3:7], truth.targets[key][3:7], 1e-5) and np.all(cols[:, 7] == 1.0)
 
 
 def test_video_frames_decode_and_are_the_latest_camera_frame(exported, recorded) -> None:

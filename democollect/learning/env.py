@@ -15,7 +15,7 @@ the recipe's task in the sim on the station core itself, as `democollect sim` do
   passes on the robot at rest, as before a recording, and frame 0 is observed;
 - success is the recipe's condition with the robot touching no object (released), as a
   recording is labelled once the operator has let go; the episode ends on it
-  (reward 1) or is truncated at the recipe's time limit.
+  (reward 1) or is truncated at the recipe's time limit (or `time_limit_s`).
 
 With `record_dir` every episode is also written to MCAP (the recorder and tap of
 `democollect record`), so it can be exported, inspected and replayed.
@@ -72,7 +72,7 @@ class LeRobotEnv(gymnasium.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, task: str | Recipe = "pick_place", fps: int | None = None, render_mode: str | None = None,
-                 record_dir: str | Path | None = None, images: bool = False) -> None:
+                 record_dir: str | Path | None = None, images: bool = False, time_limit_s: float | None = None) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.recipe = task if isinstance(task, Recipe) else load_recipe(task)
@@ -81,6 +81,9 @@ class LeRobotEnv(gymnasium.Env):
         if self.fps <= 0 or abs(ticks - round(ticks)) > 1e-9:
             raise ValueError(f"fps {self.fps} must divide the recipe's control rate ({self.recipe.rates.control_hz:g} Hz)")
         self.ticks_per_frame = int(round(ticks))
+        self.time_limit_s = float(time_limit_s if time_limit_s is not None else self.recipe.episode.time_limit_s)
+        if not self.time_limit_s > 0:
+            raise ValueError(f"time_limit_s must be > 0, got {self.time_limit_s}")
         # images: the recipe's recorded cameras, rendered at every frame (as `export --render` re-renders them)
         self.cameras = [c for c in self.recipe.cameras if c.record] if images else []
         self.layout = ExportLayout.from_recipe(self.recipe, [CameraShape(c.name, c.height, c.width) for c in self.cameras])
@@ -156,7 +159,7 @@ class LeRobotEnv(gymnasium.Env):
         info = self._info()
         info["action"] = applied
         terminated = bool(info["is_success"])
-        truncated = bool(self.frame / self.fps >= self.recipe.episode.time_limit_s)
+        truncated = bool(self.frame / self.fps >= self.time_limit_s)
         obs = self._observation()
         if terminated or truncated:
             self._finish_recording()

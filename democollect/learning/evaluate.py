@@ -96,13 +96,14 @@ def evaluate(
     record_dir: Path | None = None,
     on_episode: Callable[[EpisodeOutcome], None] | None = None,
     images: bool = False,
+    time_limit_s: float | None = None,
 ) -> EvalSummary:
     """Run one episode per seed; `video_dir`: an MP4 per episode from the recipe's first camera."""
     import time
 
     started = time.perf_counter()
     env = LeRobotEnv(recipe, fps=fps, render_mode="rgb_array" if video_dir is not None else None,
-                     record_dir=record_dir, images=images)
+                     record_dir=record_dir, images=images, time_limit_s=time_limit_s)
     summary = EvalSummary(recipe.name, env.fps)
     try:
         for seed in seeds:
