@@ -142,3 +142,9 @@ def test_the_eval_counts_a_success(loop) -> None:
     summary = evaluate(_Replay(actions), load_recipe("pick_place"), seeds=[1])  # demo 1 was seed 1
     assert summary.to_dict()["success_rate"] == 1.0
     assert summary.results[0].steps < len(actions) + 1
+
+
+def test_eval_refuses_a_folder_without_a_checkpoint(tmp_path: Path) -> None:
+    result = CliRunner().invoke(main, ["eval", "--policy", str(tmp_path), "--task", "pick_place", "--episodes", "1"])
+    assert result.exit_code == 1
+    assert "no LeRobot checkpoint here" in result.output
