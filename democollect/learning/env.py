@@ -43,6 +43,7 @@ from democollect.geometry import Pose
 from democollect.learning.policy_link import PolicyLink
 from democollect.recipes import Recipe, load_recipe
 from democollect.rig import make_rig
+from democollect.robots.registry import backend_entry
 
 BOUND = 10.0  # m: observed positions (a dropped block lands on the floor, 0.8 m down)
 
@@ -76,6 +77,8 @@ class LeRobotEnv(gymnasium.Env):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.recipe = task if isinstance(task, Recipe) else load_recipe(task)
+        if not backend_entry(self.recipe.robot.backend).simulated:
+            raise ValueError(f"{self.recipe.name}: backend {self.recipe.robot.backend!r} is hardware; the env runs the sim")
         self.fps = int(fps or self.recipe.rates.record_fps)
         ticks = self.recipe.rates.control_hz / self.fps
         if self.fps <= 0 or abs(ticks - round(ticks)) > 1e-9:
@@ -93,6 +96,7 @@ class LeRobotEnv(gymnasium.Env):
         self.metadata = {**self.metadata, "render_fps": self.fps}
         self.record_dir = Path(record_dir) if record_dir is not None else None
         self.clock = SimClock()
+        # objects: the simulator's ground truth (as `democollect sim --objects truth` records them)
         self.rig = make_rig(self.recipe, seed=0, cameras=False, objects="truth")
         self.cell = self.rig.backend.world  # the workcell behind the sim robot
         self.link = PolicyLink(self.clock)

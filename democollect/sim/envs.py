@@ -6,8 +6,12 @@ quaternion is normalised, positions are clipped to the workspace box). The
 observation is the robot state plus the object and target poses (recipe order, each
 [x, y, z, qx, qy, qz, qw]). As in panda-gym, the env composes the robot (the workcell's
 sim Panda) with a task (`democollect.tasks.Task`: the layout of each reset and the success
-test). `info["is_success"]` is the task's success test; the reward is 1 on success and 0
-otherwise, an episode terminates on success and is truncated at the recipe's time limit.
+test). `info["is_success"]` is the task's success test with the robot touching no object
+(released, as a recording is labelled); the reward is 1 on success and 0 otherwise, an
+episode terminates on success and is truncated at the recipe's time limit.
+`reset(seed=S)` places the layout of seed S (`workcell.reset(S)`, a recording's seed).
+For the export's features at the dataset's fps: `gymnasium.make(id, features="lerobot")`
+(democollect/learning/env.py, docs/learning.md).
 """
 
 from __future__ import annotations
@@ -99,7 +103,8 @@ class TeleopEnv(gymnasium.Env):
         return out
 
     def _info(self) -> dict[str, Any]:
-        return {"is_success": self.task.is_success(self.workcell.poses()), "time": self.workcell.time}
+        # success as a recording labels it: the conditions hold and the robot has let go
+        return {"is_success": self.workcell.is_released_success(), "time": self.workcell.time}
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         """The layout of `seed` (the workcell's `reset(seed)`, a recording's layout seed); without one, a drawn one."""
