@@ -148,3 +148,13 @@ def test_eval_refuses_a_folder_without_a_checkpoint(tmp_path: Path) -> None:
     result = CliRunner().invoke(main, ["eval", "--policy", str(tmp_path), "--task", "pick_place", "--episodes", "1"])
     assert result.exit_code == 1
     assert "no LeRobot checkpoint here" in result.output
+
+
+def test_eval_seeds_are_past_the_recorded_ones_unless_given() -> None:
+    from democollect.learning.evaluate import UNSEEN_START, eval_seeds
+
+    assert eval_seeds(3, recorded=[0, 1, 2, 7]) == [8, 9, 10]
+    assert eval_seeds(2) == [UNSEEN_START, UNSEEN_START + 1]
+    assert eval_seeds(2, recorded=[0, 1], start=0) == [0, 1]  # --seed says otherwise
+    with pytest.raises(ValueError):
+        eval_seeds(0)

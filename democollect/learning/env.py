@@ -23,6 +23,7 @@ With `record_dir` every episode is also written to MCAP (the recorder and tap of
 
 from __future__ import annotations
 
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
@@ -44,6 +45,7 @@ from democollect.learning.policy_link import PolicyLink
 from democollect.recipes import Recipe, load_recipe
 from democollect.rig import make_rig
 from democollect.robots.registry import backend_entry
+from democollect.session.numbering import episode_path, next_episode_number
 
 BOUND = 10.0  # m: observed positions (a dropped block lands on the floor, 0.8 m down)
 
@@ -105,7 +107,6 @@ class LeRobotEnv(gymnasium.Env):
         self.frame = 0
         self._sink = LatestMessages()
         self._recorder: Recorder | None = None
-        self._episodes_recorded = 0
         self._start_ns = 0
         self._last_seen: dict[str, np.ndarray] = {}
         features = self.layout.features()
@@ -233,9 +234,9 @@ class LeRobotEnv(gymnasium.Env):
 
     def _open_recorder(self) -> Recorder:
         assert self.record_dir is not None
-        self._episodes_recorded += 1
-        n = self._episodes_recorded
-        path = self.record_dir / self.recipe.name / f"episode_{n:04d}_seed{self.seed_used}.mcap"
+        task_dir = self.record_dir / self.recipe.name
+        stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
+        path = episode_path(task_dir, next_episode_number(task_dir), stamp)  # numbers continue, as `record`'s
         metadata = {
             "recipe": self.recipe.to_yaml(), "task": self.recipe.name, "task_sentence": self.recipe.task,
             "operator": "policy", "seed": str(self.seed_used), "democollect_version": __version__,
