@@ -7,6 +7,8 @@ the recipe's task in the sim on the station core itself, as `democollect sim` do
   export's names, order, units and quaternion rule, built by the exporter's own code
   (export/instant.py) from the messages the recording tap makes at the frame's control
   tick; `info["action"]` is the command applied, as the export's `action` holds it;
+- the action is the export's `action` (goal pose, gripper width); the width is clipped to
+  the action space (0 .. the gripper's opening), everything else is the safety filter's;
 - one step is one dataset frame (1 / fps, the recipe's `record_fps` by default): the
   action is sent once, as a headset goal through the same `SafetyFilter`, and held over
   the control ticks of the frame (control_hz / fps of them);
@@ -116,7 +118,13 @@ class LeRobotEnv(gymnasium.Env):
         self.observation_space = spaces.Dict(obs)
         for cam in self.cameras:
             obs[image_key(cam.name)] = spaces.Box(0, 255, (cam.height, cam.width, 3), np.uint8)
-        self.action_space = spaces.Box(-BOUND, BOUND, features[ACTION]["shape"], np.float32)
+        # the gripper width within 0 .. the gripper's opening: a policy's regression overshoots it a little,
+        # and the safety filter rejects a width out of range (a headset's trigger cannot give one)
+        high = np.full(features[ACTION]["shape"], BOUND, np.float32)
+        high[7] = self.recipe.robot.gripper_max_width
+        low = -high
+        low[7] = 0.0
+        self.action_space = spaces.Box(low, high, dtype=np.float32)
         self.feature_names = {key: list(features[key]["names"]) for key in (STATE, ENVIRONMENT, ACTION) if key in features}
 
     # --- gymnasium ------------------------------------------------------------------------
@@ -230,7 +238,8 @@ class LeRobotEnv(gymnasium.Env):
         q = a[3:7]
         if np.linalg.norm(q) < 1e-6:  # no direction: keep the commanded orientation
             q = self.core.safety.command[0].orientation
-        return Pose(a[:3], q), float(a[7])
+        width = float(np.clip(a[7], self.action_space.low[7], self.action_space.high[7]))
+        return Pose(a[:3], q), width
 
     def _open_recorder(self) -> Recorder:
         assert self.record_dir is not None
