@@ -189,3 +189,19 @@ def test_reset_seed_is_the_workcell_seed_and_steps_hold_the_action_a_frame() -> 
         assert info["seed"] == 4  # without a seed: the next one, as recordings count
     finally:
         env.close()
+
+
+def test_images_are_the_recipe_cameras_at_the_export_shape() -> None:
+    recipe = load_recipe("stack_blocks")
+    cams = [c for c in recipe.cameras if c.record]
+    env = LeRobotEnv(recipe, images=True)
+    try:
+        obs, _ = env.reset(seed=0)
+        for cam in cams:
+            img = obs[f"observation.images.{cam.name}"]
+            assert img.shape == (cam.height, cam.width, 3) and img.dtype == np.uint8
+            assert img.std() > 5  # a rendered scene, not a blank frame
+        assert set(obs) == {STATE, ENVIRONMENT, *(f"observation.images.{c.name}" for c in cams)}
+        assert obs[ENVIRONMENT].shape == (32,)  # two blocks, two targets
+    finally:
+        env.close()

@@ -115,9 +115,9 @@ class LeRobotEnv(gymnasium.Env):
         obs = {STATE: spaces.Box(-BOUND, BOUND, features[STATE]["shape"], np.float32)}
         if ENVIRONMENT in features:
             obs[ENVIRONMENT] = spaces.Box(-BOUND, BOUND, features[ENVIRONMENT]["shape"], np.float32)
-        self.observation_space = spaces.Dict(obs)
         for cam in self.cameras:
             obs[image_key(cam.name)] = spaces.Box(0, 255, (cam.height, cam.width, 3), np.uint8)
+        self.observation_space = spaces.Dict(obs)
         # the gripper width within 0 .. the gripper's opening: a policy's regression overshoots it a little,
         # and the safety filter rejects a width out of range (a headset's trigger cannot give one)
         high = np.full(features[ACTION]["shape"], BOUND, np.float32)
