@@ -10,47 +10,24 @@ Python objects.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
-from typing import overload
+from collections.abc import Sequence
 
 import numpy as np
 
 from democollect.geometry import Pose
+from democollect.keyed_rows import ROW_FLOATS, KeyedRows
 from democollect.link.messages import ObjectUpdate
 
-ROW_FLOATS = 13  # position 3, quaternion 4, velocity 3, angular velocity 3
+__all__ = ["ROW_FLOATS", "ObjectRows", "rows_of"]
 
 
-class ObjectRows(Sequence[ObjectUpdate]):
+class ObjectRows(KeyedRows[ObjectUpdate]):
     """`keys[i]`'s state is `rows[i]` (world frame); items are `ObjectUpdate`s made on demand."""
 
-    __slots__ = ("keys", "rows")
+    __slots__ = ()
 
-    def __init__(self, keys: list[str], rows: np.ndarray) -> None:
-        rows = np.asarray(rows, dtype=float).reshape(-1, ROW_FLOATS)
-        if rows.shape[0] != len(keys):
-            raise ValueError(f"{len(keys)} keys but {rows.shape[0]} rows")
-        self.keys = keys
-        self.rows = rows
-
-    def __len__(self) -> int:
-        return len(self.keys)
-
-    @overload
-    def __getitem__(self, i: int) -> ObjectUpdate: ...
-
-    @overload
-    def __getitem__(self, i: slice) -> "ObjectRows": ...
-
-    def __getitem__(self, i):  # type: ignore[no-untyped-def]
-        if isinstance(i, slice):
-            return ObjectRows(self.keys[i], self.rows[i])
-        r = self.rows[i]
-        return ObjectUpdate(self.keys[i], Pose.trusted(r[0:3], r[3:7]), r[7:10], r[10:13])
-
-    def __iter__(self) -> Iterator[ObjectUpdate]:
-        for i in range(len(self.keys)):
-            yield self[i]
+    def _item(self, key: str, row: np.ndarray) -> ObjectUpdate:
+        return ObjectUpdate(key, Pose.trusted(row[0:3], row[3:7]), row[7:10], row[10:13])
 
     def __eq__(self, other: object) -> bool:
         if isinstance(other, ObjectRows):
@@ -58,9 +35,6 @@ class ObjectRows(Sequence[ObjectUpdate]):
         if isinstance(other, list):
             return list(self) == other
         return NotImplemented
-
-    def __repr__(self) -> str:
-        return f"ObjectRows({len(self.keys)} objects)"
 
 
 def rows_of(objects: Sequence[ObjectUpdate]) -> np.ndarray:

@@ -9,45 +9,17 @@ whole (`keys`, `rows`), so 10,000 objects cost a few numpy calls a tick.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
-from typing import overload
-
 import numpy as np
 
 from democollect.geometry import Pose
+from democollect.keyed_rows import KeyedRows
 from democollect.vision.base import ObjectState
 
 
-class ObjectTable(Sequence[ObjectState]):
+class ObjectTable(KeyedRows[ObjectState]):
     """`keys[i]`'s state is `rows[i]`; every object in it is visible."""
 
-    __slots__ = ("keys", "rows")
+    __slots__ = ()
 
-    def __init__(self, keys: list[str], rows: np.ndarray) -> None:
-        rows = np.asarray(rows, dtype=float).reshape(-1, 13)
-        if rows.shape[0] != len(keys):
-            raise ValueError(f"{len(keys)} keys but {rows.shape[0]} rows")
-        self.keys = keys
-        self.rows = rows
-
-    def __len__(self) -> int:
-        return len(self.keys)
-
-    @overload
-    def __getitem__(self, i: int) -> ObjectState: ...
-
-    @overload
-    def __getitem__(self, i: slice) -> "ObjectTable": ...
-
-    def __getitem__(self, i):  # type: ignore[no-untyped-def]
-        if isinstance(i, slice):
-            return ObjectTable(self.keys[i], self.rows[i])
-        r = self.rows[i]
-        return ObjectState(self.keys[i], Pose.trusted(r[0:3].copy(), r[3:7].copy()), r[7:10].copy(), r[10:13].copy())
-
-    def __iter__(self) -> Iterator[ObjectState]:
-        for i in range(len(self.keys)):
-            yield self[i]
-
-    def __repr__(self) -> str:
-        return f"ObjectTable({len(self.keys)} objects)"
+    def _item(self, key: str, row: np.ndarray) -> ObjectState:
+        return ObjectState(key, Pose.trusted(row[0:3].copy(), row[3:7].copy()), row[7:10].copy(), row[10:13].copy())
