@@ -29,7 +29,6 @@ import io
 import operator
 import os
 import queue
-import sys
 import threading
 import time
 from collections import Counter
@@ -41,6 +40,7 @@ from typing import IO, Any
 from mcap.writer import LIBRARY_IDENTIFIER, CompressionType, Writer
 
 from democollect import __version__
+from democollect.switch_interval import hold_switch_interval
 from democollect.episodes.channels import (
     EPISODE_METADATA,
     MESSAGE_ENCODING,
@@ -57,31 +57,6 @@ _MAX_TIME_NS = 2**63 - 1
 _COMPRESSION = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
 _BATCH = 256  # messages taken from the queue per wake-up
 SWITCH_INTERVAL_S = 0.001  # the interpreter's thread switch interval while recording (Python's default: 0.005)
-
-
-class _SwitchInterval:
-    """Holds sys.getswitchinterval() at most SWITCH_INTERVAL_S while any recorder is open."""
-
-    def __init__(self) -> None:
-        self._lock = threading.Lock()
-        self._users = 0
-        self._previous = 0.0
-
-    def acquire(self) -> None:
-        with self._lock:
-            if self._users == 0:
-                self._previous = sys.getswitchinterval()
-                sys.setswitchinterval(min(self._previous, SWITCH_INTERVAL_S))
-            self._users += 1
-
-    def release(self) -> None:
-        with self._lock:
-            self._users -= 1
-            if self._users == 0:
-                sys.setswitchinterval(self._previous)
-
-
-_switch_interval = _SwitchInterval()
 
 
 @dataclass(frozen=True)
@@ -199,7 +174,7 @@ class Recorder:
         self._last_t: int | None = None
 
         self._thread = threading.Thread(target=self._run, name=f"recorder:{self.path.name}", daemon=True)
-        _switch_interval.acquire()  # released in close
+        self._release_switch_interval = hold_switch_interval(SWITCH_INTERVAL_S)  # released in close
         self._thread.start()
 
     # ----------------------------------------------------------------- caller side
@@ -256,7 +231,7 @@ class Recorder:
         self._thread.join(None if deadline is None else max(0.0, deadline - time.monotonic()))
         if self._thread.is_alive():
             self._fail(f"the writer of {self.path} did not finish within {timeout_s} s (disk stuck?)")
-        _switch_interval.release()
+        self._release_switch_interval()
         self._summary = RecordingSummary(
             path=self.path,
             complete=self._complete,

@@ -44,12 +44,14 @@ class LinkBindError(DemocollectError, OSError):
     """The link's UDP socket cannot be bound (port in use, no such local address ...)."""
 
     @classmethod
-    def from_os_error(cls, e: OSError, host: str, port: int) -> "LinkBindError":
-        """The error for a failed bind of (host, port), keeping its errno."""
-        where = f"cannot bind the link to UDP {host}:{port}"
+    def from_os_error(cls, e: OSError, host: str, port: int, *, what: str = "bind the link to UDP",
+                      port_option: str = "--port") -> "LinkBindError":
+        """The error for a failed bind of (host, port), keeping its errno; `what` the bind tried
+        to do, `port_option` the command-line option that chooses another port."""
+        where = f"cannot {what} {host}:{port}"
         if e.errno == errno.EADDRINUSE:
             text = (f"{where}: the port is already in use (another democollect station?); "
-                    "stop that program or choose another port with --port")
+                    f"stop that program or choose another port with {port_option}")
         elif e.errno == errno.EADDRNOTAVAIL:
             text = f"{where}: no network interface of this machine has that address; use one that does, or --host 0.0.0.0"
         else:

@@ -317,6 +317,8 @@ class SceneSync:
 
     def take_notices(self) -> list[str]:
         """What the sync has to say (once each) since the last call."""
+        if not self.notices:  # every update asks: nothing to allocate in the common case
+            return []
         out, self.notices = self.notices, []
         return out
 

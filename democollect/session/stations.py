@@ -8,7 +8,6 @@ time against a UDP station.
 
 from __future__ import annotations
 
-import sys
 import threading
 from collections.abc import Callable
 from contextlib import ExitStack, contextmanager
@@ -19,6 +18,7 @@ from democollect.core.station import StationCore
 from democollect.link.endpoint import STATION_PORT, in_process_link
 from democollect.link.pairing import Pairing
 from democollect.link.station_link import StationLink
+from democollect.switch_interval import hold_switch_interval
 from democollect.recipes import Recipe
 from democollect.rig import make_rig
 from democollect.robots.five_finger import gripper_from_bends
@@ -124,17 +124,16 @@ def sim_headset_thread(recipe: Recipe, station: StationCore, operator: str, seed
     from democollect.operators.sim_headset import SimulatedHeadset
 
     # The headset thread shares the GIL with the loop: switch often so its frames go out on time.
-    previous = sys.getswitchinterval()
-    sys.setswitchinterval(0.0005)
     port = station.transport.address[1]
     headset = SimulatedHeadset(recipe, ("127.0.0.1", port), operator=operator, rate_hz=rate_hz, seed=seed,
                                protocol=protocol, terminal=terminal,  # type: ignore[arg-type]
                                pairing=getattr(station.transport, "pairing", None))
     thread = threading.Thread(target=headset.run, name="sim-headset", daemon=True)
+    release_switch_interval = hold_switch_interval(0.0005)
     thread.start()
     try:
         yield headset
     finally:
         headset.stop()
         thread.join(timeout=5.0)
-        sys.setswitchinterval(previous)
+        release_switch_interval()

@@ -92,22 +92,9 @@ def open_web_link(recipe: Recipe, host: str = "0.0.0.0", port: int = WEB_PORT, *
         wire = WebSocketWire(host, port, pairing_code=code, assets=assets, ssl_context=context,
                              on_notice=on_notice)
     except OSError as e:
-        raise _bind_error(e, host, port) from None
+        raise LinkBindError.from_os_error(e, host, port, what="serve the web headset on TCP",
+                                          port_option="--web-port") from None
     scheme = "https" if tls else "http"
     bound = wire.address[1]
     urls = [f"{scheme}://{a}:{bound}/?token={code}" for a in addresses or [host]]
     return WebStationLink(wire, WebHeadsetAccess(urls, code, certificate), clock=clock, time_ns=time_ns)
-
-
-def _bind_error(e: OSError, host: str, port: int) -> LinkBindError:
-    """The error for a TLS port that cannot be bound, keeping its errno."""
-    import errno
-
-    where = f"cannot serve the web headset on TCP {host}:{port}"
-    if e.errno == errno.EADDRINUSE:
-        text = f"{where}: the port is already in use (another station?); choose another with --web-port"
-    else:
-        text = f"{where}: {e.strerror or e}"
-    err = LinkBindError(text)
-    err.errno = e.errno
-    return err

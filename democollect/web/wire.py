@@ -21,7 +21,6 @@ from __future__ import annotations
 import asyncio
 import errno
 import logging
-import sys
 import threading
 from collections import deque
 from collections.abc import Callable
@@ -34,6 +33,7 @@ from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
 from democollect.link.datagrams import Address
+from democollect.switch_interval import hold_switch_interval
 from democollect.web.assets import Asset
 from democollect.web.pairing import code_matches
 
@@ -71,15 +71,14 @@ class WebSocketWire:
         self._error: BaseException | None = None
         # The server thread shares the GIL with the station's loop (pybullet steps hold it):
         # switch often, or a datagram waits up to the default 5 ms for its turn each way.
-        self._switch_interval = sys.getswitchinterval()
-        sys.setswitchinterval(min(self._switch_interval, _SWITCH_INTERVAL_S))
+        self._release_switch_interval = hold_switch_interval(_SWITCH_INTERVAL_S)
         started = threading.Event()
         self._thread = threading.Thread(target=self._run, args=(host, port, started), name="web-headset", daemon=True)
         self._thread.start()
         started.wait()
         if self._error is not None:
             self._thread.join()
-            sys.setswitchinterval(self._switch_interval)
+            self._release_switch_interval()
             raise self._error
 
     # --- the DatagramWire -------------------------------------------------------------
@@ -130,7 +129,7 @@ class WebSocketWire:
             except RuntimeError:
                 pass
             self._thread.join(timeout=5.0)
-            sys.setswitchinterval(self._switch_interval)
+            self._release_switch_interval()
 
     # --- the server thread --------------------------------------------------------------
 
