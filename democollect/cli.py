@@ -545,13 +545,18 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
                    "width, height)")
 @click.option("--render-workers", default=None, type=click.IntRange(min=0),
               help="render processes (default one per core; 0 renders in this process)")
+@click.option("--images/--no-images", default=True, show_default=True,
+              help="--no-images leaves every camera out: a state-only dataset (state, environment_state, "
+                   "action) for a policy that reads no images")
 @click.option("--json", "as_json", is_flag=True)
 def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, render, image_size, cameras,
-               render_workers, as_json) -> None:
+               render_workers, images, as_json) -> None:
     """Export recorded episodes as a LeRobot dataset."""
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     from democollect.export.lerobot_export import export_lerobot
 
+    if not images and (image_size or cameras):
+        raise click.UsageError("--image-size and --camera are about images: they cannot go with --no-images")
     options = _render_options(render, image_size, cameras, render_workers)
 
     bar = None
@@ -563,11 +568,11 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, rend
         with bar:
             task_id = bar.add_task("exporting", total=None)
             summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                     keep_gappy=keep_gappy, render=options,
+                                     keep_gappy=keep_gappy, render=options, images=images,
                                      progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
     else:
         summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                 keep_gappy=keep_gappy, render=options)
+                                 keep_gappy=keep_gappy, render=options, images=images)
     data = summary.to_dict()
     if as_json:
         _echo_json(data)

@@ -155,6 +155,23 @@ def test_the_default_cli_export_renders_sim_episodes(sim_recording: Path, tmp_pa
     assert (front.name, front.width, tags.name, tags.width, tags.height) == ("front", 320, "tags", 640, 480)
 
 
+def test_no_images_exports_a_state_only_dataset(sim_recording: Path, tmp_path: Path) -> None:
+    from click.testing import CliRunner
+
+    from democollect.cli import main
+
+    args = ["export", "--in", str(sim_recording), "--only", "all", "--fps", "5", "--json"]
+    result = CliRunner().invoke(main, [*args, "--out", str(tmp_path / "ds"), "--no-images"])
+    assert result.exit_code == 0, result.output
+    info = json.loads((tmp_path / "ds" / "meta" / "info.json").read_text())
+    assert not [k for k in info["features"] if k.startswith("observation.images.")]
+    assert {"observation.state", "observation.environment_state", "action"} <= set(info["features"])
+    assert not list((tmp_path / "ds").rglob("*.mp4"))
+    assert info["total_frames"] >= 25  # the same frames as with images (6 s at 5 fps)
+    result = CliRunner().invoke(main, [*args, "--out", str(tmp_path / "ds2"), "--no-images", "--image-size", "96x96"])
+    assert result.exit_code == 2 and "--no-images" in result.output
+
+
 def test_real_camera_episodes_keep_their_recorded_frames(tmp_path: Path) -> None:
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 

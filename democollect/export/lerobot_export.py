@@ -331,6 +331,7 @@ def export_lerobot(
     tolerances: Tolerances = Tolerances(),
     video_codec: str = DEFAULT_VIDEO_CODEC,
     render: RenderOptions | None = None,
+    images: bool = True,
 ) -> ExportSummary:
     """Export recorded episodes to a LeRobot dataset at `out`; returns what was done.
 
@@ -342,6 +343,8 @@ def export_lerobot(
     progress: called before the first and after each input recording.
     render: re-render sim episodes' cameras at every frame from the recorded scene
         (export/render.py; `democollect export` does by default); None keeps the recorded frames.
+    images: False leaves every camera out (a state-only dataset: no `observation.images.*`,
+        nothing rendered or decoded), for policies that read state and environment_state only.
     Raises ExportError (clear message) when the export cannot go ahead — `out` exists
     without `overwrite`, no inputs, lerobot missing, no episode left to export — or fails;
     in every case nothing is left at `out` (an existing dataset is only replaced at the end).
@@ -386,7 +389,7 @@ def export_lerobot(
 
     from democollect.export.lerobot_compat import quiet_writer
 
-    renderer = EpisodeRenderer(render) if render is not None else None
+    renderer = EpisodeRenderer(render) if render is not None and images else None
     try:
         with quiet_writer():
             if progress is not None:
@@ -394,7 +397,7 @@ def export_lerobot(
             for i, path in enumerate(files):
                 ok = False
                 try:
-                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances, renderer))
+                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances, renderer, images))
                     ok = True
                 except _Skip as e:
                     skipped.append(SkippedEpisode(str(path), str(e)))
@@ -449,7 +452,7 @@ class _Skip(Exception):
 
 def _export_one(
     path: Path, dataset: _Dataset, only: str, keep_gappy: bool, tolerances: Tolerances,
-    renderer: EpisodeRenderer | None = None,
+    renderer: EpisodeRenderer | None = None, images: bool = True,
 ) -> ExportedEpisode:
     """Read, check, resample and write one recording; raises _Skip with the reason to leave it out."""
     with _unreadable_is_skipped():
@@ -468,7 +471,7 @@ def _export_one(
     except EpisodeSkip as e:
         raise _Skip(str(e)) from None
     with _unreadable_is_skipped():
-        cams = [] if rendered is not None else sorted(
+        cams = [] if rendered is not None or not images else sorted(
             t for t in recorded_topics(path) if t.startswith("/camera/") and t.endswith("/image"))
         episode = read_topics(path, [ROBOT_STATE, ROBOT_COMMAND, HAND_COMMAND, OBJECT_STATES, EPISODE_EVENT, *cams])
     try:
