@@ -93,9 +93,9 @@ def test_the_checkpoint_reads_exactly_the_env_features_and_its_normalisation(loo
         stats = json.loads((loop["dataset"] / "meta" / "stats.json").read_text())[ENVIRONMENT]
         mean, std = np.asarray(stats["mean"]), np.asarray(stats["std"])
         got = batch[ENVIRONMENT].numpy().reshape(-1)
-        moving = std > 1e-3  # the block's and target's positions (constant columns divide by ~eps)
-        want = (obs[ENVIRONMENT][moving] - mean[moving]) / std[moving]
-        np.testing.assert_allclose(got[moving], want, rtol=1e-3, atol=1e-3)
+        assert std.min() >= 1e-3  # the export's floors: no column divides by ~eps (export/stats_floor.py)
+        want = (obs[ENVIRONMENT] - mean) / (std + 1e-8)
+        np.testing.assert_allclose(got, want, rtol=1e-3, atol=1e-3)
     finally:
         env.close()
 

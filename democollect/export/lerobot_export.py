@@ -52,6 +52,7 @@ from democollect.export.render import (
     write_render_meta,
 )
 from democollect.export.sidecar import EpisodeRecord, episode_record, write_sidecar
+from democollect.export.stats_floor import floor_stats
 from democollect.recipes import Recipe, RecipeError, recipe_from_yaml
 
 logger = logging.getLogger(__name__)
@@ -301,8 +302,10 @@ class _Dataset:
                 )
 
     def finalize(self) -> None:
+        """LeRobot's finalize (footers, stats), then the floors under the stats (export/stats_floor.py)."""
         if self.ds is not None:
             self.ds.finalize()
+            floor_stats(self.root)
 
 
 def _require_a_readable_recording(files: list[Path]) -> None:
