@@ -22,10 +22,12 @@ import json
 import math
 from pathlib import Path
 
+from democollect.export.features import ACTION, ENVIRONMENT, STATE
+
 STATS = Path("meta") / "stats.json"
 INFO = Path("meta") / "info.json"
 FLOORED = Path("meta") / "democollect_stats_floor.json"
-FEATURES = ("observation.state", "observation.environment_state", "action")
+FEATURES = (STATE, ENVIRONMENT, ACTION)
 DEFAULT_FLOOR = 1e-3  # m, rad or quaternion units
 FLAG_FLOOR = 1.0
 FLAG_SUFFIXES = (".visible",)

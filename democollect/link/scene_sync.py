@@ -134,7 +134,7 @@ class SceneSync:
         self.refresh_s = refresh_s
         self.totals = SyncTotals()
         self.last = SyncReport()
-        self.notices: list[str] = []
+        self._notices: list[str] = []
         self._said_outgrown = False
         self._slot: dict[str, int] = {}
         self._sent_q = np.zeros((0, ROW_FLOATS), dtype=np.int64)  # quantised state last sent
@@ -312,14 +312,14 @@ class SceneSync:
         self.last = SyncReport(n, sent, creates, deletes, deferred, creates_waiting, deletes_waiting)
         if (deferred or creates_waiting) and not self._said_outgrown:  # said once, as the reference station never did
             self._said_outgrown = True
-            self.notices.append(f"the scene ({n} objects) does not fit one update: each carries the objects "
+            self._notices.append(f"the scene ({n} objects) does not fit one update: each carries the objects "
                                 "nearest the hand and the moving ones first, the rest in later updates")
 
     def take_notices(self) -> list[str]:
         """What the sync has to say (once each) since the last call."""
-        if not self.notices:  # every update asks: nothing to allocate in the common case
+        if not self._notices:  # every update asks: nothing to allocate in the common case
             return []
-        out, self.notices = self.notices, []
+        out, self._notices = self._notices, []
         return out
 
 

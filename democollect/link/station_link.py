@@ -220,7 +220,7 @@ class StationLink(OnWire):
             self._heard = self._active.protocol
             peer = self.stats.peer
             where = f"{peer[0]}:{peer[1]}" if peer else "?"
-            self._notice(f"headset heard at {where}: it speaks {PROTOCOL_NAMES[self._heard]}")
+            self.notice(f"headset heard at {where}: it speaks {PROTOCOL_NAMES[self._heard]}")
         return frames
 
     def send(self, msg: StationUpdate) -> int:
@@ -253,7 +253,7 @@ class StationLink(OnWire):
         events = take()
         self.stats.socket_errors = getattr(self._wire, "errors", 0)
         for event, detail in events:
-            self._notice(f"link {event.replace('_', ' ')}: {detail}")
+            self.notice(f"link {event.replace('_', ' ')}: {detail}")
         return events
 
     def wait_readable(self, timeout_s: float) -> bool:
@@ -290,7 +290,7 @@ class StationLink(OnWire):
             self._active = StationEndpoint(wire=wire, stats=self.stats, clock=self._clock, time_ns=self._time_ns,
                                            session_takeover_s=self.session_takeover_s, pairing=self.pairing, **options)
         else:
-            options.setdefault("on_notice", self._notice)
+            options.setdefault("on_notice", self.notice)
             self._active = OpenVRStationEndpoint(wire=wire, stats=self.stats, clock=self._clock,
                                                  session_takeover_s=self.session_takeover_s,
                                                  bound=self.openvr_bound if self.lock_openvr else None,
@@ -298,7 +298,7 @@ class StationLink(OnWire):
 
     def _openvr_bound(self, address: Address) -> None:
         self.openvr_bound = address
-        self._notice(f"openvr: the text protocol cannot authenticate; goals now come only from {address[0]}:"
+        self.notice(f"openvr: the text protocol cannot authenticate; goals now come only from {address[0]}:"
                      f"{address[1]}, the first headset heard, and every other address is ignored until the "
                      f"station restarts")
 
@@ -334,12 +334,9 @@ class StationLink(OnWire):
     def _say_once(self, key: str, text: str) -> None:
         if key not in self._said:
             self._said.add(key)
-            self._notice(text)
+            self.notice(text)
 
     def notice(self, text: str) -> None:
         """Tell the operator something about the link (the station's notice callback)."""
-        self._notice(text)
-
-    def _notice(self, text: str) -> None:
         if self.on_notice is not None:
             self.on_notice(text)
