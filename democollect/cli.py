@@ -548,16 +548,23 @@ def recover_cmd(path: Path, out: Path | None, overwrite: bool, as_json: bool) ->
 @click.option("--images/--no-images", default=True, show_default=True,
               help="--no-images leaves every camera out: a state-only dataset (state, environment_state, "
                    "action) for a policy that reads no images")
+@click.option("--trim-idle", is_flag=True,
+              help="cut the operator's pauses (frames where neither hand, gripper nor goal moves) to their first "
+                   "2 frames, so a policy that reads only the present state is not taught to stay put; the cuts "
+                   "are listed in meta/democollect.json")
 @click.option("--json", "as_json", is_flag=True)
 def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, render, image_size, cameras,
-               render_workers, images, as_json) -> None:
+               render_workers, images, trim_idle, as_json) -> None:
     """Export recorded episodes as a LeRobot dataset."""
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    from democollect.export.idle import DEFAULT_KEEP
     from democollect.export.lerobot_export import export_lerobot
 
     if not images and (image_size or cameras):
         raise click.UsageError("--image-size and --camera are about images: they cannot go with --no-images")
     options = _render_options(render, image_size, cameras, render_workers)
+    kw = {"repo_id": repo_id, "fps": fps, "only": only, "overwrite": overwrite, "keep_gappy": keep_gappy,
+          "render": options, "images": images, "trim_idle": DEFAULT_KEEP if trim_idle else None}
 
     bar = None
     if not as_json:
@@ -567,19 +574,19 @@ def export_cmd(fmt, inputs, out, repo_id, fps, only, keep_gappy, overwrite, rend
     if bar is not None:
         with bar:
             task_id = bar.add_task("exporting", total=None)
-            summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                     keep_gappy=keep_gappy, render=options, images=images,
+            summary = export_lerobot(list(inputs), out, **kw,
                                      progress=lambda p: bar.update(task_id, completed=p.done, total=p.total))
     else:
-        summary = export_lerobot(list(inputs), out, repo_id=repo_id, fps=fps, only=only, overwrite=overwrite,
-                                 keep_gappy=keep_gappy, render=options, images=images)
+        summary = export_lerobot(list(inputs), out, **kw)
     data = summary.to_dict()
     if as_json:
         _echo_json(data)
         return
     _table(f"exported to {out}", [
         ("episodes in", data["episodes_in"]), ("episodes out", data["episodes"]), ("skipped", data["skipped"]),
-        ("frames", data["frames"]), ("size on disk", f"{data['size_bytes'] / 1e6:.1f} MB"), ("time", f"{data['seconds']:.1f} s"),
+        ("frames", data["frames"]),
+        *([("pause frames cut", sum(e["idle_frames_dropped"] for e in data["exported"]))] if trim_idle else []),
+        ("size on disk", f"{data['size_bytes'] / 1e6:.1f} MB"), ("time", f"{data['seconds']:.1f} s"),
         ("repo id", data["repo_id"]), ("root", str(Path(out).resolve())),
     ])
     for s in data["skipped_reasons"]:

@@ -106,6 +106,19 @@ class EpisodeFrames:
         """Stale frames per stream (streams with none left out)."""
         return {k: int(v.sum()) for k, v in self.stale.items() if v.any()}
 
+    def take(self, rows: np.ndarray) -> "EpisodeFrames":
+        """The episode with only frames `rows` (indices in order); images are shared, not copied."""
+        return EpisodeFrames(
+            times_ns=self.times_ns[rows],
+            state=self.state[rows],
+            action=self.action[rows],
+            environment=self.environment[rows],
+            image_index={k: v[rows] for k, v in self.image_index.items()},
+            stale={k: v[rows] for k, v in self.stale.items()},
+            dropped=dict(self.dropped),
+            _images=self._images,
+        )
+
     def image(self, camera: str, k: int) -> np.ndarray:
         """Frame k's image of `camera`: RGB uint8 (height, width, 3). Raises EpisodeSkip if it does not decode."""
         idx = int(self.image_index[camera][k])

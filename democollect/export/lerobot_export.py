@@ -43,6 +43,8 @@ from democollect.export.episode_frames import (
     recorded_cameras,
 )
 from democollect.export.features import ACTION, ENVIRONMENT, STATE, ExportLayout, image_key
+from democollect.export.idle import IdleCut
+from democollect.export.idle import trim_idle as trim_idle_frames
 from democollect.export.read import read_topics, recorded_topics
 from democollect.export.render import (
     EpisodeRenderer,
@@ -95,6 +97,7 @@ class ExportedEpisode:
     label: str | None
     stale_frames: int  # frames with a stale stream (non-zero only with keep_gappy)
     dropped: dict[str, int] = field(default_factory=dict)  # malformed messages dropped per topic
+    idle_frames_dropped: int = 0  # still grid frames cut out by trim_idle
 
 
 @dataclass(frozen=True)
@@ -335,6 +338,7 @@ def export_lerobot(
     video_codec: str = DEFAULT_VIDEO_CODEC,
     render: RenderOptions | None = None,
     images: bool = True,
+    trim_idle: int | None = None,
 ) -> ExportSummary:
     """Export recorded episodes to a LeRobot dataset at `out`; returns what was done.
 
@@ -348,6 +352,9 @@ def export_lerobot(
         (export/render.py; `democollect export` does by default); None keeps the recorded frames.
     images: False leaves every camera out (a state-only dataset: no `observation.images.*`,
         nothing rendered or decoded), for policies that read state and environment_state only.
+    trim_idle: cut each run of still frames (the operator's pauses: nothing moves, the action
+        is "stay") to this many frames (export/idle.py); None keeps every frame. The cuts are
+        listed per episode in meta/democollect.json (`idle_cuts`).
     Raises ExportError (clear message) when the export cannot go ahead — `out` exists
     without `overwrite`, no inputs, lerobot missing, no episode left to export — or fails;
     in every case nothing is left at `out` (an existing dataset is only replaced at the end).
@@ -355,6 +362,8 @@ def export_lerobot(
     started = time.perf_counter()
     out = Path(out)
     fps_int = None if fps is None else _check_fps(fps)
+    if trim_idle is not None and trim_idle < 1:
+        raise ExportError(f"trim_idle keeps that many frames of each pause: it must be >= 1, got {trim_idle}")
     if only not in ONLY_CHOICES:
         raise ExportError(f"only must be one of {', '.join(ONLY_CHOICES)}, got {only!r}")
     if out.exists() and not overwrite:
@@ -400,7 +409,8 @@ def export_lerobot(
             for i, path in enumerate(files):
                 ok = False
                 try:
-                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances, renderer, images))
+                    exported.append(_export_one(path, dataset, only, keep_gappy, tolerances, renderer, images,
+                                                 trim_idle))
                     ok = True
                 except _Skip as e:
                     skipped.append(SkippedEpisode(str(path), str(e)))
@@ -455,7 +465,7 @@ class _Skip(Exception):
 
 def _export_one(
     path: Path, dataset: _Dataset, only: str, keep_gappy: bool, tolerances: Tolerances,
-    renderer: EpisodeRenderer | None = None, images: bool = True,
+    renderer: EpisodeRenderer | None = None, images: bool = True, trim_idle: int | None = None,
 ) -> ExportedEpisode:
     """Read, check, resample and write one recording; raises _Skip with the reason to leave it out."""
     with _unreadable_is_skipped():
@@ -491,16 +501,21 @@ def _export_one(
             detail = ", ".join(f"{k} {v}" for k, v in frames.stale_counts().items())
             raise _Skip(f"gaps: {stale} of {frames.n_frames} frames have stale inputs ({detail}), a stream stopped "
                         "for longer than the tolerance (a stalled link or machine); use --keep-gappy to keep it")
+        cuts: list[IdleCut] = []
+        if trim_idle is not None:
+            frames, cuts = trim_idle_frames(frames, dataset.fps, trim_idle)
         dataset.ensure(layout)
         index = dataset.episodes
         record = episode_record(path, metadata, label, recipe, episode, int(frames.times_ns[0]))
+        record.idle_cuts = [[c.after, c.count] for c in cuts]
         if rendered is not None:
             frames = renderer.frames(frames, episode, recipe, rendered)
         dataset.write(frames, recipe.task or metadata.get("task_sentence", ""))
         dataset.records[index] = record
     except EpisodeSkip as e:
         raise _Skip(str(e)) from None
-    return ExportedEpisode(index, str(path), frames.n_frames, label, stale, frames.dropped)
+    return ExportedEpisode(index, str(path), frames.n_frames, label, stale, frames.dropped,
+                           sum(c.count for c in cuts))
 
 
 @contextlib.contextmanager

@@ -10,7 +10,9 @@ Layout (docs/export.md has the table):
          "targets": {<target key>: [x, y, z, qx, qy, qz, qw]},   # first recorded pose of each
          "objects": {<object key>: [x, y, z, qx, qy, qz, qw]},   # first visible recorded pose of each
          "joints": [q1 .. qn] | null, "joints_time_ns": <int | null>,  # first recorded joint positions
-         "frame_0_time_ns": <int>}}}                             # log time of the episode's frame 0
+         "frame_0_time_ns": <int>,                               # log time of the episode's frame 0
+         "idle_cuts": [[after, count], ...]}}}                   # export --trim-idle: `count` still grid
+                                                                 # frames left out after dataset frame `after`
 
 Poses are as recorded (world frame, metres, quaternion x, y, z, w); `joints` has one value
 per joint of the recipe's backend (7 for the Panda); times are MCAP log times (int64 ns, the station's clock). `validate_sidecar` is the one check, used by the
@@ -53,6 +55,7 @@ class EpisodeRecord:
     objects: dict[str, list[float]] = field(default_factory=dict)
     joints: list[float] | None = None
     joints_time_ns: int | None = None
+    idle_cuts: list[list[int]] = field(default_factory=list)  # [after, count]: frames cut by --trim-idle
 
 
 def _seed(metadata: dict[str, str]) -> int | None:
@@ -206,6 +209,10 @@ def _check_episode(e: Any, where: str) -> None:
     t = e.get("joints_time_ns")
     _check(t is None or _is_int(t), f"{where}.joints_time_ns", "must be an integer (ns) or null")
     _check((joints is None) == (t is None), f"{where}.joints_time_ns", "is set exactly when joints is")
+    cuts = e.get("idle_cuts", [])
+    ok = isinstance(cuts, list) and all(
+        isinstance(c, list) and len(c) == 2 and all(_is_int(v) and v >= 0 for v in c) for c in cuts)
+    _check(ok, f"{where}.idle_cuts", "must be a list of [after, count] pairs of non-negative integers")
 
 
 def validate_sidecar(data: Any) -> None:
