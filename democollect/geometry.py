@@ -95,6 +95,17 @@ def quat_angle(a: np.ndarray, b: np.ndarray) -> float:
     return 2.0 * float(np.arccos(min(1.0, d)))
 
 
+def quat_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise quat_angle: (n,) angles in radians of the rotations taking rows of a to rows of b ((n, 4) each).
+
+    Computed in the rows' own float type (float32 rows: float32 angles, ~3e-4 rad of rounding near 0).
+    """
+    a, b = np.asarray(a), np.asarray(b)
+    a = a / np.linalg.norm(a, axis=1, keepdims=True)  # (integer rows become float64 here)
+    b = b / np.linalg.norm(b, axis=1, keepdims=True)
+    return 2.0 * np.arccos(np.minimum(1.0, np.abs(np.einsum("ij,ij->i", a, b))))
+
+
 def rotate_vector(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Rotate vector(s) v (shape (3,) or (n, 3)) by q."""
     return np.asarray(v, dtype=float) @ quat_to_matrix(q).T

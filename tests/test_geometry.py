@@ -66,3 +66,13 @@ def test_slerp_endpoints_and_midpoint() -> None:
     b = quat_from_axis_angle([0, 0, 1], np.pi / 2)
     assert quat_angle(slerp(a, b, 0.0), a) < 1e-9 and quat_angle(slerp(a, b, 1.0), b) < 1e-9
     assert abs(quat_angle(slerp(a, b, 0.5), a) - np.pi / 4) < 1e-9
+
+
+def test_quat_angles_is_quat_angle_row_by_row() -> None:
+    from democollect.geometry import quat_angle, quat_angles
+
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=(50, 4)), rng.normal(size=(50, 4))
+    b[0] = -a[0]  # q and -q: the same rotation
+    np.testing.assert_allclose(quat_angles(a, b), [quat_angle(x, y) for x, y in zip(a, b)], atol=1e-12)
+    assert quat_angles(a, b)[0] < 1e-6

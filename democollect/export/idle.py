@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from democollect.export.episode_frames import EpisodeFrames
+from democollect.geometry import quat_angles
 
 STILL_SPEED = 0.04  # m/s: a hand's tremor alone moves it ~0.03 m/s (the scripted operator's: 1-3 mm at 0.2-1.5 Hz)
 STILL_TURN = 0.1  # rad/s
@@ -39,13 +40,6 @@ class IdleCut:
     count: int
 
 
-def _turn(quats: np.ndarray) -> np.ndarray:
-    """(n-1,) angle (rad) between consecutive unit quaternions (x, y, z, w) rows."""
-    q = quats / np.linalg.norm(quats, axis=1, keepdims=True)
-    dot = np.abs(np.sum(q[1:] * q[:-1], axis=1)).clip(0.0, 1.0)
-    return 2.0 * np.arccos(dot)
-
-
 def still_frames(state: np.ndarray, action: np.ndarray, fps: int) -> np.ndarray:
     """(n,) True where nothing moves from this frame to the next (the last frame: as the one before).
 
@@ -59,7 +53,7 @@ def still_frames(state: np.ndarray, action: np.ndarray, fps: int) -> np.ndarray:
     still = np.ones(n - 1, dtype=bool)
     for rows in (state, action):
         still &= np.linalg.norm(np.diff(rows[:, :3], axis=0), axis=1) < STILL_SPEED * dt
-        still &= _turn(rows[:, 3:7]) < STILL_TURN * dt
+        still &= quat_angles(rows[:-1, 3:7], rows[1:, 3:7]) < STILL_TURN * dt
         still &= np.abs(np.diff(rows[:, 7])) < STILL_WIDTH_SPEED * dt
     if action.shape[1] > 8:
         still &= (np.abs(np.diff(action[:, 8:], axis=0)) < STILL_BEND_SPEED * dt).all(axis=1)

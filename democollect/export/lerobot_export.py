@@ -34,6 +34,7 @@ from democollect.episodes.channels import (
     camera_image_topic,
 )
 from democollect.episodes.reader import Episode, NotRecordingError, UnfinishedRecordingError, read_metadata
+from democollect.export import idle
 from democollect.export.episode_frames import (
     EpisodeFrames,
     EpisodeSkip,
@@ -43,8 +44,6 @@ from democollect.export.episode_frames import (
     recorded_cameras,
 )
 from democollect.export.features import ACTION, ENVIRONMENT, STATE, ExportLayout, image_key
-from democollect.export.idle import IdleCut
-from democollect.export.idle import trim_idle as trim_idle_frames
 from democollect.export.read import read_topics, recorded_topics
 from democollect.export.render import (
     EpisodeRenderer,
@@ -501,9 +500,9 @@ def _export_one(
             detail = ", ".join(f"{k} {v}" for k, v in frames.stale_counts().items())
             raise _Skip(f"gaps: {stale} of {frames.n_frames} frames have stale inputs ({detail}), a stream stopped "
                         "for longer than the tolerance (a stalled link or machine); use --keep-gappy to keep it")
-        cuts: list[IdleCut] = []
+        cuts: list[idle.IdleCut] = []
         if trim_idle is not None:
-            frames, cuts = trim_idle_frames(frames, dataset.fps, trim_idle)
+            frames, cuts = idle.trim_idle(frames, dataset.fps, trim_idle)
         dataset.ensure(layout)
         index = dataset.episodes
         record = episode_record(path, metadata, label, recipe, episode, int(frames.times_ns[0]))
