@@ -188,8 +188,10 @@ def test_a_thousand_objects_fit_the_apps_datagrams_and_all_get_updates() -> None
     counts: dict[str, int] = {}
     try:
         goal = ((0.0, 0.3, -0.1), (1.0, 0.0, 0.0, 0.0))
-        end = time.monotonic() + 6.0
-        while time.monotonic() < end:
+        # run until enough datagrams arrived, not for a fixed time: a stalled shared machine
+        # sends fewer a second, and what is checked below are shares of what arrived
+        end = time.monotonic() + 120.0
+        while time.monotonic() < end and (len(client.messages) < 200 or len(counts) < n or min(counts.values()) < 5):
             client.send(*goal, "0.02000\t")
             for m in client.receive():
                 for k in m.objects:
@@ -215,11 +217,13 @@ def test_a_thousand_objects_fit_the_apps_datagrams_and_all_get_updates() -> None
     still = [counts[f"tracked_object_{i:04d}"] for i in range(n) if i % 10]
     n_msgs = len(client.messages)
     # moving ones first: a moving object's wait counts four times a still one's (scene_sync), so each
-    # moving one is sent several times as often as the still ones (measured here: 60 against a median 9)
-    assert min(moving) >= 4 * np.median(still) and min(moving) >= 0.3 * n_msgs
+    # moving one is sent several times as often as the still ones (measured here: 60 against a median 9).
+    # Their share of the datagrams shrinks when the loop stalls (the still ones' refresh is due each
+    # second of wall time, whatever the datagram rate): about 0.3 when quiet, 0.27 at 10 datagrams/s
+    assert min(moving) >= 4 * np.median(still) and min(moving) >= 0.2 * n_msgs
     assert np.median(still) < 0.7 * n_msgs  # the still ones take turns
     assert sum("does not fit" in t for t in notices) == 1  # warned once
-    assert core.stats.iterations > 100
+    assert core.stats.updates_sent >= n_msgs  # each datagram the client got, the station counted
 
 
 def test_record_with_an_openvr_sim_headset_exports_and_replays(tmp_path: Path) -> None:
