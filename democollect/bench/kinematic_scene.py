@@ -31,13 +31,13 @@ def block_key(i: int) -> str:
 
 
 def _quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise Hamilton products a * b of (n, 4) quaternions (x, y, z, w)."""
-    ax, ay, az, aw = a.T
-    bx, by, bz, bw = b.T
+    """Hamilton products a * b of quaternions stored as columns: (4, n) arrays of x, y, z, w rows."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
     return np.stack((aw * bx + ax * bw + ay * bz - az * by,
                      aw * by - ax * bz + ay * bw + az * bx,
                      aw * bz + ax * by - ay * bx + az * bw,
-                     aw * bw - ax * bx - ay * by - az * bz), axis=1)
+                     aw * bw - ax * bx - ay * by - az * bz))
 
 
 class KinematicScene:
@@ -48,7 +48,10 @@ class KinematicScene:
         self._rng = np.random.default_rng(seed)
         self.keys: list[str] = []
         self.descriptors: dict[str, ObjectDescriptor] = {}
-        self._rows = np.zeros((0, 13))
+        # The state by component, (13, n): each of position, quaternion, velocity and angular
+        # velocity is a contiguous row, so moving 10,000 blocks is a few whole-row numpy calls
+        # (on (n, 13) rows every column is strided: about five times slower).
+        self._cols = np.zeros((13, 0))
         self._t: float | None = None
 
     def __len__(self) -> int:
@@ -70,7 +73,7 @@ class KinematicScene:
         for k in new:
             self.descriptors[k] = ObjectDescriptor("block", BLOCK_SIZE, (*rng.uniform(0.0, 1.0, 3), 1.0))
         self.keys = self.keys + new  # a new list: consumers cache by the list they were given
-        self._rows = np.vstack((self._rows, rows))
+        self._cols = np.hstack((self._cols, rows.T))
         return new
 
     def update(self, now_s: float) -> ObjectTable:
@@ -78,24 +81,25 @@ class KinematicScene:
         if self._t is not None and now_s > self._t:
             self._advance(now_s - self._t)
         self._t = now_s
-        return ObjectTable(self.keys, self._rows.copy())
+        return ObjectTable(self.keys, np.ascontiguousarray(self._cols.T))
 
     def _advance(self, dt: float) -> None:
-        r = self._rows
-        p, v = r[:, 0:3], r[:, 7:10]  # views: moved in place
+        c = self._cols
+        p, v = c[0:3], c[7:10]  # views: moved in place
         p += v * dt
         # bounce off the box's walls (the few blocks outside it)
-        rows, axes = np.nonzero((p < self.low) | (p > self.high))
+        low, high = self.low[:, None], self.high[:, None]
+        axes, rows = np.nonzero((p < low) | (p > high))
         if rows.size:
-            lim = np.where(p[rows, axes] < self.low[axes], self.low[axes], self.high[axes])
-            p[rows, axes] = 2 * lim - p[rows, axes]
-            v[rows, axes] = -v[rows, axes]
+            lim = np.where(p[axes, rows] < low[axes, 0], low[axes, 0], high[axes, 0])
+            p[axes, rows] = 2 * lim - p[axes, rows]
+            v[axes, rows] = -v[axes, rows]
         # turn by angular velocity w (world axes) for dt: q <- exp(w dt / 2) * q
-        w = r[:, 10:13]
-        speed = np.sqrt(np.einsum("ij,ij->i", w, w))
+        w = c[10:13]
+        speed = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
         half = speed * (dt / 2)
-        turn = np.empty((len(r), 4))
-        turn[:, 0:3] = w * (np.sin(half) / np.maximum(speed, 1e-12))[:, None]
-        turn[:, 3] = np.cos(half)
-        q = _quat_multiply(turn, r[:, 3:7])
-        r[:, 3:7] = q / np.sqrt(np.einsum("ij,ij->i", q, q))[:, None]
+        turn = np.empty((4, c.shape[1]))
+        turn[0:3] = w * (np.sin(half) / np.maximum(speed, 1e-12))
+        turn[3] = np.cos(half)
+        q = _quat_multiply(turn, c[3:7])
+        c[3:7] = q / np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])

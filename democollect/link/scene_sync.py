@@ -47,6 +47,10 @@ MOVING_WEIGHT = 4.0  # a moving object's wait counts this many times
 REFRESH_S = 1.0  # an unchanged object is sent again this often (repairs a lost update)
 # One quantum of each of the 13 state numbers: position (m), quaternion, velocity (m/s), angular velocity (rad/s).
 QUANTUM = np.array([1e-3] * 3 + [1e-3] * 4 + [1e-3] * 3 + [1e-2] * 3)
+_PER_QUANTUM = 1.0 / QUANTUM
+# The quantised state is kept as float32 (whole numbers, exact up to 2**24 steps: 16 km) in rows of
+# 16 (3 left 0): 64 bytes, compared as 8 uint64 words - ten times faster than a 13-wide any().
+_Q_COLS = 16
 
 
 class TrackedObject(Protocol):
@@ -137,11 +141,12 @@ class SceneSync:
         self._notices: list[str] = []
         self._said_outgrown = False
         self._slot: dict[str, int] = {}
-        self._sent_q = np.zeros((0, ROW_FLOATS), dtype=np.int64)  # quantised state last sent
+        self._sent_q = np.zeros((0, _Q_COLS), dtype=np.float32)  # quantised state last sent (_quantise)
         self._sent_at = np.zeros(0)  # when it was sent (-inf: never)
         self._key_bytes = np.zeros(0, dtype=np.int64)
         self._present_slots = np.zeros(0, dtype=np.int64)  # the objects of the last step, for staleness
-        self._slots_of: tuple[object, np.ndarray] | None = None  # (keys list, their slots)
+        self._slots_of: tuple[object, np.ndarray, slice | np.ndarray] | None = None  # (keys list, slots, selector)
+        self._q = np.zeros((0, _Q_COLS), dtype=np.float32)  # the step's quantised rows (reused: no allocation a tick)
         self._has_of: tuple[object, object, object, np.ndarray, list[str]] | None = None
 
     def describe(self, key: str, descriptor: ObjectDescriptor) -> None:
@@ -170,7 +175,7 @@ class SceneSync:
         keys, rows = _table(objects)
         known_list = known_keys if isinstance(known_keys, list) else list(known_keys)
         unknown_list = unknown_keys if isinstance(unknown_keys, list) else list(unknown_keys)
-        slots = self._slots(keys)
+        slots, sel = self._slots(keys)
         has, deletes = self._has(keys, known_list, unknown_list)
         left = budget.bytes
         delta = SceneDelta()
@@ -184,7 +189,7 @@ class SceneSync:
             kept += 1
         delta.deletes = deletes[:kept]
         # Creates, nearest the hand first; each takes its object's update along.
-        dist = self._hand_distance(rows, slots, hand) if hand is not None and len(keys) else None
+        dist = self._hand_distance(rows, sel, hand) if hand is not None and len(keys) else None
         missing = np.flatnonzero(~has)
         if dist is not None and missing.size > 1:
             missing = missing[np.argsort(dist[missing], kind="stable")]
@@ -205,11 +210,12 @@ class SceneSync:
         # Updates of objects the headset has.
         cost = budget.record_bytes + self._key_bytes[slots]
         held = np.flatnonzero(has)
-        q = _quantise(rows)
+        q = self._quantise(rows)
         if int(cost[held].sum()) <= left:
             chosen = held  # the whole scene fits: every object, every update (as the reference)
         else:
-            chosen = self._choose(held, rows, q, slots, cost, dist, now, left)
+            # the headset has every object (the usual case): the held ones' state is `sel`'s, no copies
+            chosen = self._choose(held, rows, q, sel if held.size == len(keys) else slots[held], cost, dist, now, left)
         sent = np.sort(np.concatenate((np.asarray(chosen_creates, dtype=np.int64), chosen)))  # in the tracker's order
         self._sent_q[slots[sent]] = q[sent]
         self._sent_at[slots[sent]] = now
@@ -231,14 +237,13 @@ class SceneSync:
 
     # --- internals ----------------------------------------------------------------------
 
-    def _choose(self, held: np.ndarray, rows: np.ndarray, q: np.ndarray, slots: np.ndarray, cost: np.ndarray,
-                dist: np.ndarray | None, now: float, left: int) -> np.ndarray:
+    def _choose(self, held: np.ndarray, rows: np.ndarray, q: np.ndarray, held_slots: slice | np.ndarray,
+                cost: np.ndarray, dist: np.ndarray | None, now: float, left: int) -> np.ndarray:
         """The objects (indices) of an update the scene outgrew: changed ones (or ones due a
-        refresh), a share of the budget nearest the hand first, the rest by weighted wait."""
-        s = slots[held]
-        wait = now - self._sent_at[s]  # inf: never sent
-        changed = (q[held] != self._sent_q[s]).any(axis=1)
-        due = changed | (wait >= self.refresh_s)
+        refresh), a share of the budget nearest the hand first, the rest by weighted wait.
+        `held_slots` selects the held objects' state (a slice when they are all, in slot order)."""
+        wait = now - self._sent_at[held_slots]  # inf: never sent
+        due = _differ(q[held] if held.size < len(q) else q, self._sent_q[held_slots]) | (wait >= self.refresh_s)
         eligible, wait = held[due], wait[due]
         if not eligible.size:
             return eligible
@@ -249,28 +254,43 @@ class SceneSync:
                         int(left * NEAR_SHARE))
             picked.append(near)
             left -= int(cost[near].sum())
-            rest = ~np.isin(eligible, near, assume_unique=True)
+            rest = np.ones(len(rows), dtype=bool)
+            rest[near] = False
+            rest = rest[eligible]
             eligible, wait = eligible[rest], wait[rest]
-        v, w = rows[eligible, 7:10], rows[eligible, 10:13]
+        v, w = rows[:, 7:10], rows[:, 10:13]  # every object's (views), then the eligible's: no row copies
         moving = (np.einsum("ij,ij->i", v, v) > MOVING_M_S**2) | (np.einsum("ij,ij->i", w, w) > TURNING_RAD_S**2)
-        score = np.minimum(wait, 1e9) * np.where(moving, MOVING_WEIGHT, 1.0)
+        score = np.minimum(wait, 1e9) * np.where(moving[eligible], MOVING_WEIGHT, 1.0)
         picked.append(_fit(eligible[_smallest(-score, left // per + 1)], cost, left))
         return np.concatenate(picked)
 
-    def _hand_distance(self, rows: np.ndarray, slots: np.ndarray, hand: np.ndarray) -> np.ndarray:
+    def _quantise(self, rows: np.ndarray) -> np.ndarray:
+        """The state that decides whether an object changed, in whole steps of QUANTUM (_Q_COLS wide,
+        into a buffer reused while the scene's size holds: the step's, overwritten by the next)."""
+        if len(self._q) != len(rows):
+            self._q = np.zeros((len(rows), _Q_COLS), dtype=np.float32)
+        q = self._q
+        np.multiply(rows, _PER_QUANTUM, out=q[:, :ROW_FLOATS], casting="same_kind")
+        np.rint(q, out=q)
+        return np.add(q, 0.0, out=q)  # -0.0 -> 0.0: _differ compares bits
+
+    def _hand_distance(self, rows: np.ndarray, sel: slice | np.ndarray, hand: np.ndarray) -> np.ndarray:
         """Each object's distance from the hand: where it is, or where the headset was last told it
-        is, whichever is nearer - so an object that left the hand's side is not left showing there."""
+        is, whichever is nearer - so an object that left the hand's side is not left showing there.
+        `sel` selects the objects' state slots."""
         d = rows[:, 0:3] - hand[0:3]
         here = np.einsum("ij,ij->i", d, d)
-        told = self._sent_q[slots, 0:3] * QUANTUM[0:3] - hand[0:3]
-        there = np.where(np.isfinite(self._sent_at[slots]), np.einsum("ij,ij->i", told, told), np.inf)
+        told = self._sent_q[sel, 0:3] * QUANTUM[0:3] - hand[0:3]
+        there = np.where(np.isfinite(self._sent_at[sel]), np.einsum("ij,ij->i", told, told), np.inf)
         return np.sqrt(np.minimum(here, there))
 
-    def _slots(self, keys: list[str]) -> np.ndarray:
-        """The state slots of `keys` (new keys get one); cached while the keys list is the same object."""
+    def _slots(self, keys: list[str]) -> tuple[np.ndarray, slice | np.ndarray]:
+        """The state slots of `keys` (new keys get one), and what selects them: a slice when they
+        are consecutive (a scene that only grew), so the state is read as views, not copied;
+        cached while the keys list is the same object."""
         cached = self._slots_of
         if cached is not None and cached[0] is keys:
-            return cached[1]
+            return cached[1], cached[2]
         slot = self._slot
         new = [k for k in keys if k not in slot]
         if new:
@@ -279,14 +299,16 @@ class SceneSync:
                 slot[k] = start + j
             grow = len(slot) - self._sent_at.size
             if grow > 0:
-                self._sent_q = np.vstack((self._sent_q, np.zeros((grow, ROW_FLOATS), dtype=np.int64)))
+                self._sent_q = np.vstack((self._sent_q, np.zeros((grow, _Q_COLS), dtype=np.float32)))
                 self._sent_at = np.concatenate((self._sent_at, np.full(grow, -np.inf)))
                 self._key_bytes = np.concatenate((self._key_bytes, np.zeros(grow, dtype=np.int64)))
             for k in new:
                 self._key_bytes[slot[k]] = len(k.encode("utf-8"))
         out = np.fromiter((slot[k] for k in keys), dtype=np.int64, count=len(keys))
-        self._slots_of = (keys, out)
-        return out
+        consecutive = out.size > 0 and out[-1] - out[0] == out.size - 1 and bool((np.diff(out) == 1).all())
+        sel = slice(int(out[0]), int(out[-1]) + 1) if consecutive else out
+        self._slots_of = (keys, out, sel)
+        return out, sel
 
     def _has(self, keys: list[str], known: list[str], unknown: list[str]) -> tuple[np.ndarray, list[str]]:
         """(which objects the headset has, the deletes), cached while the three lists are the same objects."""
@@ -328,6 +350,14 @@ def _same(a: list[str], b: list[str]) -> bool:
     return a is b or (len(a) == len(b) and a == b)
 
 
+def _differ(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Which rows of two (n, 16) float32 arrays differ anywhere (compared as 64-bit words)."""
+    if not len(a):
+        return np.zeros(0, dtype=bool)
+    words = np.not_equal(a.view(np.uint64), b.view(np.uint64))  # (n, 8) bools: one 64-bit word a row
+    return words.view(np.uint64)[:, 0] != 0
+
+
 def _smallest(values: np.ndarray, k: int) -> np.ndarray:
     """Indices of the `k` smallest values, smallest first (ties in index order)."""
     if k < values.size:
@@ -341,11 +371,6 @@ def _fit(order: np.ndarray, cost: np.ndarray, budget: int) -> np.ndarray:
     if budget <= 0 or not order.size:
         return order[:0]
     return order[: int(np.searchsorted(np.cumsum(cost[order]), budget, side="right"))]
-
-
-def _quantise(rows: np.ndarray) -> np.ndarray:
-    """The integer state that decides whether an object changed (steps in QUANTUM)."""
-    return np.rint(rows / QUANTUM).astype(np.int64)
 
 
 def _table(objects: Iterable[TrackedObject] | Mapping[str, TrackedObject] | TrackedTable) -> tuple[list[str], np.ndarray]:
