@@ -319,12 +319,9 @@ def teleop_cmd(recipe, insecure, realtime, objects, headset, web_port, protocol,
 @click.option("--live", "live_port", default=None, type=click.IntRange(0, 65535),
               help="serve the recorded streams live to Foxglove on this WebSocket port (0: any free port)")
 @click.option("--live-host", default="127.0.0.1", show_default=True, help="with --live: the address to serve on")
-@click.option("--writer", type=click.Choice(["thread", "process"]), default="thread", show_default=True,
-              help="encode and write the MCAP files in a thread of this process, or in a child process "
-                   "(keeps the control loop at rate with thousands of tracked objects)")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON summary at the end (no live view)")
 def record_cmd(recipe, insecure, realtime, objects, headset, web_port, protocol, operator, seed, port, host, episodes, out_dir,
-               time_limit, reset_time, dataset_dir, repo_id, live_port, live_host, writer, as_json) -> None:
+               time_limit, reset_time, dataset_dir, repo_id, live_port, live_host, as_json) -> None:
     """Record episodes to MCAP: one file per episode in OUT/<task>/."""
     from democollect.session import run_record
     from democollect.session.status_view import StatusView
@@ -378,7 +375,7 @@ def record_cmd(recipe, insecure, realtime, objects, headset, web_port, protocol,
                 reset_time_s=reset_time, on_event=view.event, on_status=on_status, on_manager=on_manager,
                 on_listening=on_listening, protocol=protocol, objects=objects, live=live, realtime=realtime,
                 insecure=insecure, on_pairing=on_pairing,
-                web_port=web_port, on_web=on_web, writer=writer,
+                web_port=web_port, on_web=on_web,
             )
     finally:
         if live is not None:
@@ -813,13 +810,10 @@ def bench_pairing_cmd(datagrams: int, as_json: bool) -> None:
 @click.option("--realtime", is_flag=True, help="run the station's loop and the headset at real-time priority")
 @click.option("--record", "record_dir", default=None, type=click.Path(file_okay=False),
               help="record the run (every object's state each control tick) into an MCAP file in this folder")
-@click.option("--writer", type=click.Choice(["thread", "process"]), default="thread", show_default=True,
-              help="with --record: encode and write the file in a thread of the station's process or in a child process")
 @click.option("--json", "as_json", is_flag=True)
 @click.option("--plot", "plot_png", default=None, type=click.Path(dir_okay=False), help="write a PNG of rate and pose age")
 def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
-                       hold_s: float, realtime: bool, record_dir: str | None, writer: str, as_json: bool,
-                       plot_png: str | None) -> None:
+                       hold_s: float, realtime: bool, record_dir: str | None, as_json: bool, plot_png: str | None) -> None:
     """The paper's overload test: random moving blocks added until --max, through the real link."""
     from democollect.bench.overload_bench import bench_overload, milestones_time_s
 
@@ -827,7 +821,7 @@ def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_
         with _working("bench overload", milestones_time_s(max_objects, spawn_rate, hold_s), enabled=not as_json):
             result = bench_overload(protocol=protocol, max_objects=max_objects, spawn_rate=spawn_rate,
                                     rate_hz=rate_hz, bandwidth_bits=bandwidth_bits, hold_s=hold_s,
-                                    realtime=realtime, record_dir=record_dir, writer=writer)
+                                    realtime=realtime, record_dir=record_dir)
     except ValueError as err:  # a bad figure given on the command line
         raise DemocollectError(str(err)) from None
     if plot_png:

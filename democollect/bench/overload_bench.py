@@ -31,7 +31,7 @@ from democollect.bench.kinematic_scene import KinematicScene
 from democollect.bench.latency_bench import pairing_code, rate_figures, recipe_with_objects
 from democollect.core.realtime import realtime_priority
 from democollect.episodes.mcap_tap import McapTap
-from democollect.episodes.recorder_process import open_recorder
+from democollect.episodes.recorder import Recorder
 from democollect.link.messages import EpisodeState, EpisodeStatus
 
 MILESTONES = (10, 30, 100, 240, 300, 1000, 3000, 10000)
@@ -117,24 +117,21 @@ def milestones_time_s(max_objects: int, spawn_rate: float, hold_s: float) -> flo
 
 def bench_overload(protocol: str = "v1", max_objects: int = 10_000, spawn_rate: float = 4.0, rate_hz: float = 90.0,
                    bandwidth_bits: float | None = None, hold_s: float = 3.0, seed: int = 0,
-                   realtime: bool = False, record_dir: str | Path | None = None,
-                   writer: str = "thread") -> dict[str, Any]:
+                   realtime: bool = False, record_dir: str | Path | None = None) -> dict[str, Any]:
     """Grow the scene to `max_objects` at `spawn_rate` blocks/s against a headset process; the figures per count.
 
     `realtime`: the station's loop and the headset run at real-time priority (core/realtime.py), so
     that other work on the machine does not stall them. `record_dir`: record the run (a real
-    McapTap and Recorder, every object's /objects/state each control tick) into a file there, encoded and
-    written by `writer` ("thread" or "process": episodes/recorder_process.py)."""
+    McapTap and Recorder, every object's /objects/state each control tick) into a file there."""
     with realtime_priority() if realtime else nullcontext() as granted:
         out = _bench_overload(protocol, max_objects, spawn_rate, rate_hz, bandwidth_bits, hold_s, seed, realtime,
-                              record_dir, writer)
+                              record_dir)
     out["realtime"] = granted
     return out
 
 
 def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz: float, bandwidth_bits: float | None,
-                    hold_s: float, seed: int, realtime: bool, record_dir: str | Path | None,
-                    writer: str = "thread") -> dict[str, Any]:
+                    hold_s: float, seed: int, realtime: bool, record_dir: str | Path | None) -> dict[str, Any]:
     from democollect.session import open_station
 
     if protocol not in ("v1", "openvr"):
@@ -154,8 +151,8 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         scene = KinematicScene(np.asarray(box.min) + 0.02, np.asarray(box.max) - 0.02, seed=seed)
         station.rig.tracker = scene
         station.sync.descriptors = scene.descriptors  # shared: every spawned block is described
-        recorder = open_recorder(Path(record_dir) / time.strftime(f"overload_{protocol}_{max_objects}_%Y%m%d_%H%M%S.mcap"),
-                                 {"task": recipe.name}, writer=writer) if record_dir else None
+        recorder = Recorder(Path(record_dir) / time.strftime(f"overload_{protocol}_{max_objects}_%Y%m%d_%H%M%S.mcap"),
+                            {"task": recipe.name}) if record_dir else None
         applied = _AppliedGoals(McapTap(recorder, recipe, descriptors=scene.descriptors) if recorder is not None else None)
         station.begin_recording(applied)  # type: ignore[arg-type]
         station.publish_episode(EpisodeStatus(state=EpisodeState.RECORDING, index=1))
@@ -202,7 +199,7 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
                     break
             proc.join(timeout=5.0)
         station.end_recording()
-        recording = _recording_figures(recorder.close({"label": "bench"}), applied.ticks, writer) if recorder else None
+        recording = _recording_figures(recorder.close({"label": "bench"}), applied.ticks, windows) if recorder else None
         st = station.stats
         link = station.transport.stats
         update_times = np.asarray(st.update_times_ns, dtype=np.int64)
@@ -251,14 +248,13 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
     return out
 
 
-def _recording_figures(summary: Any, ticks: int, writer: str) -> dict[str, Any]:
+def _recording_figures(summary: Any, ticks: int, windows: list) -> dict[str, Any]:
     """What the recording of the run kept: every control tick's /objects/state, or how many it lost."""
     from democollect.episodes.channels import OBJECT_STATES
 
     span_s = (summary.last_log_time_ns - summary.first_log_time_ns) / 1e9 if summary.first_log_time_ns else 0.0
     return {
         "path": str(summary.path),
-        "writer": writer,
         "control_ticks": ticks,
         "objects_state_written": summary.topics.get(OBJECT_STATES, 0),
         "written": summary.written,

@@ -78,8 +78,7 @@ class RecordingSummary:
     first_invalid: str | None = None  # the first encoding problem, if any
 
 
-def check_metadata(metadata: Mapping[str, str], what: str) -> dict[str, str]:
-    """A copy of `metadata` if it maps strings to strings (MCAP metadata), else TypeError naming `what`."""
+def _check_metadata(metadata: Mapping[str, str], what: str) -> dict[str, str]:
     out = {}
     for k, v in metadata.items():
         if not isinstance(k, str) or not isinstance(v, str):
@@ -90,66 +89,7 @@ def check_metadata(metadata: Mapping[str, str], what: str) -> dict[str, str]:
     return out
 
 
-class QueuedLog:
-    """The caller's side of a recorder: `log` onto a bounded queue that never blocks, and the
-    failure state (`failed`, `error`) any thread may poll. Subclasses drain the queue and count drops."""
-
-    path: Path
-
-    def _start_queue(self, queue_size: int) -> None:
-        if queue_size < 1:
-            raise ValueError(f"queue_size must be >= 1, got {queue_size}")
-        self._queue: queue.Queue[Any] = queue.Queue(maxsize=queue_size)
-        self._queue_size = queue_size
-        self._lock = threading.Lock()
-        self._known_topics: set[str] = set()
-        self._accepting = True
-        self._closed = False
-        # `failed` and `error` change under the lock (callers and the writer both set them)
-        self.failed = False
-        self.error: str | None = None
-
-    def log(self, topic: str, message: Any, log_time_ns: int, publish_time_ns: int | None = None) -> None:
-        """Queue a message for `topic` (never blocks). Unknown topics raise UnknownTopicError.
-
-        If the queue is full the message is dropped, counted in `dropped`, and the
-        recording is marked failed; so are all messages after a failure.
-        After `close`, calls are ignored.
-        """
-        if topic not in self._known_topics:
-            schema_name(topic)  # raises for a topic outside the contract
-            self._known_topics.add(topic)
-        if not self._accepting:
-            if not self._closed:
-                self._count_dropped(1)
-            return
-        try:
-            self._queue.put_nowait((topic, message, log_time_ns, publish_time_ns))
-        except queue.Full:
-            self._count_dropped(1)
-            self._fail(
-                f"recorder queue full ({self._queue_size} messages): writing {self.path} cannot keep up; "
-                "the recording stopped taking messages (everything queued before is kept)"
-            )
-
-    def _count_dropped(self, n: int) -> None:
-        raise NotImplementedError
-
-    def _fail(self, message: str) -> None:
-        with self._lock:
-            self._accepting = False
-            if not self.failed:
-                self.error = message  # before `failed`: a reader that sees failed also sees why
-                self.failed = True
-
-    def __enter__(self) -> Any:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()  # type: ignore[attr-defined]
-
-
-class Recorder(QueuedLog):
+class Recorder:
     """Record one episode to an MCAP file from any thread, without blocking.
 
     `metadata` holds the fields known at start (see channels.START_FIELDS); they are
@@ -176,17 +116,20 @@ class Recorder(QueuedLog):
         chunk_size: int = 1024 * 1024,
         stream: IO[bytes] | None = None,
     ) -> None:
+        if queue_size < 1:
+            raise ValueError(f"queue_size must be >= 1, got {queue_size}")
         if not flush_interval_s > 0:
             raise ValueError(f"flush_interval_s must be > 0, got {flush_interval_s}")
         if compression not in _COMPRESSION:
             raise ValueError(f"compression must be one of {sorted(_COMPRESSION)}, got {compression!r}")
         self.path = Path(path)
-        self._start_metadata = check_metadata(metadata, "metadata")
+        self._start_metadata = _check_metadata(metadata, "metadata")
         for name in schema_names():
             schema_bytes(name)  # a missing schema file fails here, not mid-episode as a "disk error"
         self._flush_interval_s = float(flush_interval_s)
         self._fsync_interval_s = fsync_interval_s
-        self._start_queue(queue_size)
+        self._queue: queue.Queue[Any] = queue.Queue(maxsize=queue_size)
+        self._queue_size = queue_size
         if stream is None:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._stream: IO[bytes] = open(self.path, "xb")  # never overwrite an episode
@@ -205,13 +148,19 @@ class Recorder(QueuedLog):
             if self._owns_stream:
                 self._stream.close()
             raise
+        self._lock = threading.Lock()
+        self._known_topics: set[str] = set()
+        self._accepting = True
+        self._closed = False
         self._summary: RecordingSummary | None = None
         self._final_metadata: dict[str, str] | None = None
         self._complete = False
         self._broken = False  # a write failed: the MCAP writer's state is no longer trusted
 
-        # Status, read by any thread: `dropped` changes under the lock (callers and the writer
-        # both count); the rest only the writer thread writes.
+        # Status, read by any thread. `failed`, `error` and `dropped` change under the lock
+        # (callers and writer both set them); the rest only the writer thread writes.
+        self.failed = False
+        self.error: str | None = None
         self.dropped = 0
         self.written = 0
         self.flushed = 0
@@ -235,6 +184,29 @@ class Recorder(QueuedLog):
         """Messages queued and not yet written."""
         return self._queue.qsize()
 
+    def log(self, topic: str, message: Any, log_time_ns: int, publish_time_ns: int | None = None) -> None:
+        """Queue a message for `topic` (never blocks). Unknown topics raise UnknownTopicError.
+
+        If the queue is full the message is dropped, counted in `dropped`, and the
+        recording is marked failed; so are all messages after a failure.
+        After `close`, calls are ignored.
+        """
+        if topic not in self._known_topics:
+            schema_name(topic)  # raises for a topic outside the contract
+            self._known_topics.add(topic)
+        if not self._accepting:
+            if not self._closed:
+                self._count_dropped(1)
+            return
+        try:
+            self._queue.put_nowait((topic, message, log_time_ns, publish_time_ns))
+        except queue.Full:
+            self._count_dropped(1)
+            self._fail(
+                f"recorder queue full ({self._queue_size} messages): writing {self.path} cannot keep up; "
+                "the recording stopped taking messages (everything queued before is kept)"
+            )
+
     def close(self, final_metadata: Mapping[str, str] | None = None, timeout_s: float | None = None) -> RecordingSummary:
         """Write what is queued, the final metadata and the MCAP footer; join the writer.
 
@@ -244,7 +216,7 @@ class Recorder(QueuedLog):
         """
         if self._summary is not None:
             return self._summary
-        final = check_metadata(final_metadata or {}, "final_metadata")
+        final = _check_metadata(final_metadata or {}, "final_metadata")
         self._final_metadata = {**self._start_metadata, **final}
         self._accepting = False
         self._closed = True
@@ -277,9 +249,22 @@ class Recorder(QueuedLog):
         )
         return self._summary
 
+    def __enter__(self) -> Recorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
     def _count_dropped(self, n: int) -> None:
         with self._lock:
             self.dropped += n
+
+    def _fail(self, message: str) -> None:
+        with self._lock:
+            self._accepting = False
+            if not self.failed:
+                self.error = message  # before `failed`: a reader that sees failed also sees why
+                self.failed = True
 
     def _file_size(self) -> int:
         try:

@@ -27,7 +27,6 @@ from typing import Callable
 from democollect import __version__, streams
 from democollect.episodes import channels as ch
 from democollect.episodes.recorder import Recorder, RecordingSummary
-from democollect.episodes.recorder_process import ProcessRecorder, open_recorder
 from democollect.errors import DemocollectError
 from democollect.link.messages import EpisodeLabel, EpisodeState, EpisodeStatus, LinkState
 from democollect.core.station import StationCore
@@ -73,7 +72,6 @@ class SessionConfig:
     record: bool = True  # False: run the lifecycle and labels without writing files (teleop)
     live: RecordSink | None = None  # also serve each recorded message live (episodes.live_view.LiveView)
     realtime: bool = False  # the loop thread at real-time priority (core/realtime.py)
-    writer: str = "thread"  # where the recording is encoded and written: "thread" or "process" (recorder_process)
 
 
 @dataclass
@@ -142,7 +140,7 @@ class EpisodeManager:
         self._goals_at_start = 0
         self.control_rate = ControlRate()
         self.on_episode: Callable[[EpisodeResult], None] | None = None  # each finished episode (record --dataset)
-        self._recorder: Recorder | ProcessRecorder | None = None
+        self._recorder: Recorder | None = None
         self._path: Path | None = None
         self._started = 0.0
         self._label: str | None = None
@@ -300,7 +298,7 @@ class EpisodeManager:
             self.on_event(f"episode {self.index}: started")
             return
         self._path = episode_path(self.task_dir, self.index, stamp)
-        self._recorder = open_recorder(self._path, self._start_metadata(), writer=self.config.writer)
+        self._recorder = Recorder(self._path, self._start_metadata())
         self._recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", self.index), self.clock.time_ns())
         sink = self._recorder if self.config.live is None else TeeSink(self._recorder, self.config.live)
         self.station.begin_recording(McapTap(sink, self.recipe, self.station.rig.cameras))

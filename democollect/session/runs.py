@@ -164,7 +164,6 @@ def run_record(
     on_pairing: Callable[[Pairing, tuple[str, int]], None] | None = None,
     web_port: int | None = None,
     on_web: Callable[[WebHeadsetAccess], None] | None = None,
-    writer: str = "thread",
 ) -> SessionSummary:
     """Record episodes to MCAP files in out_dir/<task>/.
 
@@ -172,12 +171,11 @@ def run_record(
     recorded message there; `realtime`: the loop thread at real-time priority; `insecure`: no pairing
     (docs/security.md); `on_pairing`: shows the pairing code to the person with the headset.
     `web_port`, `on_web`: the web headset's port and what to tell of its page (`headset="web"`).
-    `writer`: "thread", or "process" to encode and write the files in a child process (large scenes).
     """
     config = SessionConfig(
         out_dir=Path(out_dir), episodes=episodes, operator=operator, seed=seed, headset=headset,
         auto_start=headset == "sim", time_limit_s=time_limit_s, reset_time_s=reset_time_s, record=True, live=live,
-        realtime=realtime, writer=writer,
+        realtime=realtime,
     )
     summary, _loop = _session(recipe, config, host, port, on_event, on_status, on_manager, on_listening=on_listening,
                               protocol=protocol, objects=objects, insecure=insecure, on_pairing=on_pairing,
