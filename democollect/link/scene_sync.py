@@ -214,8 +214,7 @@ class SceneSync:
         if int(cost[held].sum()) <= left:
             chosen = held  # the whole scene fits: every object, every update (as the reference)
         else:
-            # the headset has every object (the usual case): the held ones' state is `sel`'s, no copies
-            chosen = self._choose(held, rows, q, sel if held.size == len(keys) else slots[held], cost, dist, now, left)
+            chosen = self._choose(held, rows, q, slots, sel, cost, dist, now, left)
         sent = np.sort(np.concatenate((np.asarray(chosen_creates, dtype=np.int64), chosen)))  # in the tracker's order
         self._sent_q[slots[sent]] = q[sent]
         self._sent_at[slots[sent]] = now
@@ -237,13 +236,17 @@ class SceneSync:
 
     # --- internals ----------------------------------------------------------------------
 
-    def _choose(self, held: np.ndarray, rows: np.ndarray, q: np.ndarray, held_slots: slice | np.ndarray,
+    def _choose(self, held: np.ndarray, rows: np.ndarray, q: np.ndarray, slots: np.ndarray, sel: slice | np.ndarray,
                 cost: np.ndarray, dist: np.ndarray | None, now: float, left: int) -> np.ndarray:
         """The objects (indices) of an update the scene outgrew: changed ones (or ones due a
         refresh), a share of the budget nearest the hand first, the rest by weighted wait.
-        `held_slots` selects the held objects' state (a slice when they are all, in slot order)."""
+        `slots` are the objects' state slots and `sel` selects them all (_slots)."""
+        if held.size == len(slots):  # the headset has every object (the usual case): views of the state, no copies
+            held_q, held_slots = q, sel
+        else:
+            held_q, held_slots = q[held], slots[held]
         wait = now - self._sent_at[held_slots]  # inf: never sent
-        due = _differ(q[held] if held.size < len(q) else q, self._sent_q[held_slots]) | (wait >= self.refresh_s)
+        due = _differ(held_q, self._sent_q[held_slots]) | (wait >= self.refresh_s)
         eligible, wait = held[due], wait[due]
         if not eligible.size:
             return eligible
@@ -305,7 +308,7 @@ class SceneSync:
             for k in new:
                 self._key_bytes[slot[k]] = len(k.encode("utf-8"))
         out = np.fromiter((slot[k] for k in keys), dtype=np.int64, count=len(keys))
-        consecutive = out.size > 0 and out[-1] - out[0] == out.size - 1 and bool((np.diff(out) == 1).all())
+        consecutive = out.size > 0 and bool((np.diff(out) == 1).all())
         sel = slice(int(out[0]), int(out[-1]) + 1) if consecutive else out
         self._slots_of = (keys, out, sel)
         return out, sel
@@ -352,8 +355,6 @@ def _same(a: list[str], b: list[str]) -> bool:
 
 def _differ(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Which rows of two (n, 16) float32 arrays differ anywhere (compared as 64-bit words)."""
-    if not len(a):
-        return np.zeros(0, dtype=bool)
     words = np.not_equal(a.view(np.uint64), b.view(np.uint64))  # (n, 8) bools: one 64-bit word a row
     return words.view(np.uint64)[:, 0] != 0
 
