@@ -304,6 +304,9 @@ def teleop_cmd(recipe, insecure, realtime, objects, headset, web_port, protocol,
         _echo_json(result)
     else:
         _table("teleop", [(k, v) for k, v in result.items() if not isinstance(v, (list, dict))])
+    if result["interrupted"]:
+        click.echo("interrupted (Ctrl-C)", err=True)
+        click.get_current_context().exit(130)
 
 
 @main.command("record")

@@ -84,6 +84,20 @@ class Driver:
             self.station.step(min(next_send, end) if goal_fn is not None else end)
             self.receive()
 
+    def run_until(self, done: Callable[[], bool], goal_fn: GoalFn | None = None, min_s: float = 0.0,
+                  timeout_s: float = 120.0, rate_hz: float = 90.0) -> None:
+        """`run` for `min_s`, then on (goal_fn's t running on) until `done()` holds.
+
+        For what must happen however slowly a loaded machine gets there: on the wall clock a
+        stalled loop does less in a fixed time. AssertionError after `timeout_s` more."""
+        start = self.clock()
+        self.run(min_s, goal_fn, rate_hz)
+        while not done():
+            shift = self.clock() - start
+            if shift > min_s + timeout_s:
+                raise AssertionError(f"not done {shift:.0f} s on")
+            self.run(0.05, None if goal_fn is None else (lambda t, last, s=shift: goal_fn(t + s, last)), rate_hz)
+
     def hand(self) -> Pose:
         """The hand pose the station reports (what the headset shows)."""
         assert self.last is not None, "no station update yet"
@@ -123,10 +137,12 @@ def sim_station_and_driver(task: str | Recipe = "pick_place", seed: int = 0) -> 
 
 
 def engage(driver: Driver, seconds: float = 0.4) -> Pose:
-    """Say hello, then hold the goal at the hand until the station follows; the hand pose."""
+    """Say hello, then hold the goal at the hand (for `seconds`, and on until the station follows); the hand pose."""
     driver.send(None)
-    driver.run(0.15, lambda t, last: None if last is None else (last.hand_pose, last.gripper_width))
-    driver.run(seconds, lambda t, last: (last.hand_pose, last.gripper_width) if last else None)
+    driver.run_until(lambda: driver.last is not None,
+                     lambda t, last: None if last is None else (last.hand_pose, last.gripper_width), min_s=0.15)
+    driver.run_until(lambda: driver.station.safety.state == "engaged",
+                     lambda t, last: (last.hand_pose, last.gripper_width) if last else None, min_s=seconds)
     return driver.hand()
 
 

@@ -56,13 +56,13 @@ def test_opencv_camera_reads_a_video_file_in_order(tag_video):
 def test_opencv_camera_async_read_gives_new_frames(tag_video):
     cam = OpenCVCamera(OpenCVCameraConfig("webcam", str(tag_video)))
     cam.connect()
-    first = cam.async_read(timeout_ms=2000)
-    second = cam.async_read(timeout_ms=2000)
+    first = cam.async_read(timeout_ms=30_000)
+    second = cam.async_read(timeout_ms=30_000)
     assert second.t_ns > first.t_ns
     # the file ends: async_read reports it instead of hanging
     with pytest.raises(CameraError):
         for _ in range(N + 1):
-            cam.async_read(timeout_ms=2000)
+            cam.async_read(timeout_ms=30_000)
     cam.disconnect()
 
 
@@ -118,8 +118,8 @@ def test_realsense_reads_frames_and_the_device_intrinsics(rs_devices):
 def test_realsense_async_read(rs_devices):
     cam = RealSenseCamera(RealSenseCameraConfig("static"))
     cam.connect()
-    a = cam.async_read(timeout_ms=2000)
-    b = cam.async_read(timeout_ms=2000)
+    a = cam.async_read(timeout_ms=30_000)
+    b = cam.async_read(timeout_ms=30_000)
     assert int(b.image[0, 0, 0]) > int(a.image[0, 0, 0])
     cam.disconnect()
     assert not rs_devices[0].started

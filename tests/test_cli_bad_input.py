@@ -116,16 +116,29 @@ def _args(verb: str, path: Path, out_dir: Path) -> list[str]:
     return [verb, str(path)]
 
 
+@pytest.fixture(scope="module")
+def lerobot_spy(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder with a `lerobot` package that, imported, leaves a mark (at $LEROBOT_SPY_MARK) and fails."""
+    root = tmp_path_factory.mktemp("spy")
+    (root / "lerobot").mkdir()
+    (root / "lerobot" / "__init__.py").write_text(
+        "import os\nopen(os.environ['LEROBOT_SPY_MARK'], 'a').write('imported')\n"
+        "raise ImportError('the test spy of lerobot')\n")
+    return root
+
+
 @pytest.mark.parametrize("verb", FILE_VERBS)
 @pytest.mark.parametrize("kind", INPUTS)
 def test_a_bad_input_is_a_short_error_and_is_left_alone(verb: str, kind: str, bad_inputs: dict[str, Path],
-                                                        tmp_path: Path) -> None:
+                                                        lerobot_spy: Path, tmp_path: Path) -> None:
     path = bad_inputs[kind]
     root = path.parent
     before = _tree_digest(root)
-    started = time.monotonic()
-    result = _run(*_args(verb, path, tmp_path))
-    elapsed = time.monotonic() - started
+    env = None
+    if verb == "export":  # a lerobot that says when it is imported: rejecting bad input must not wait for it
+        env = {"PYTHONPATH": os.pathsep.join(filter(None, [str(lerobot_spy), os.environ.get("PYTHONPATH")])),
+               "LEROBOT_SPY_MARK": str(tmp_path / "lerobot_imported")}
+    result = _run(*_args(verb, path, tmp_path), env=env)
     output = result.stdout + result.stderr
     assert "Traceback" not in output, output
     after = _tree_digest(root)
@@ -146,8 +159,8 @@ def test_a_bad_input_is_a_short_error_and_is_left_alone(verb: str, kind: str, ba
         assert len(line) < 400, line
         assert after == before, "the command changed or added files next to its input"
     assert not (tmp_path / "dataset").exists()
-    if verb == "export":
-        assert elapsed < 20, f"export took {elapsed:.1f} s to reject its input (lerobot imported first?)"
+    if verb == "export":  # (checked by what was imported, not by how long a loaded machine took)
+        assert not (tmp_path / "lerobot_imported").exists(), "export imported lerobot before rejecting its input"
 
 
 def test_inspect_of_a_text_file_is_one_line(bad_inputs: dict[str, Path]) -> None:
@@ -183,12 +196,22 @@ def _free_port() -> int:
 def test_a_missing_hardware_library_says_what_to_install(tmp_path: Path) -> None:
     started = time.monotonic()
     result = _run("teleop", "--task", "franka_template", "--host", "127.0.0.1", "--port", str(_free_port()),
-                  cwd=tmp_path, timeout=30)
+                  cwd=tmp_path, timeout=120)
+    took = time.monotonic() - started
     line = _assert_clean_error(result)
     assert "FrankaPy" in line and "docs/hardware.md" in line
     assert "listening" not in result.stdout + result.stderr
-    assert time.monotonic() - started < 15
     assert list(tmp_path.iterdir()) == []
+    # at once: no longer than the same command refused earlier on, for a port in use, in this run
+    # (not a fixed number of seconds: a loaded machine starts Python slowly)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as taken:
+        taken.bind(("127.0.0.1", 0))
+        started = time.monotonic()
+        refused = _run("teleop", "--task", "franka_template", "--host", "127.0.0.1",
+                       "--port", str(taken.getsockname()[1]), cwd=tmp_path, timeout=120)
+        baseline = time.monotonic() - started
+    assert "already in use" in _assert_clean_error(refused)
+    assert took < 2 * baseline + 5, f"{took:.1f} s to say what to install; {baseline:.1f} s to refuse a port in use"
 
 
 @pytest.mark.parametrize("verb", ["teleop", "record"])

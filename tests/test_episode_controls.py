@@ -12,30 +12,52 @@ from democollect.link.messages import Buttons, EpisodeState, HeadsetFrame
 from democollect.link.scene_sync import HeadsetScene
 from democollect.recipes import load_recipe
 from democollect.session import open_station
+from tests.terminal_script import Terminal, ended, live, recording_for
+
+
+Press = tuple[EpisodeState, int, bool, str]  # (state, episode index, fresh, button)
+FRAMES = 30  # goal frames sent in that state before pressing (a third of a second at 90 Hz, however slow)
 
 
 class ButtonHeadset(threading.Thread):
-    """A headset that holds the goal at the hand and presses buttons on a timeline."""
+    """A headset that holds the goal at the hand and presses buttons as the episode goes.
 
-    def __init__(self, port: int, timeline: list[tuple[float, str]], duration_s: float, pairing=None) -> None:  # noqa: ANN001
+    Each press waits until the headset sees the episode in `state` with `index` (entered
+    after the previous press, when `fresh`) and has sent FRAMES goal frames since: the
+    operator acts on what the headset shows, not at fixed times (on a loaded machine
+    getting there takes longer). Runs until `stop` is set."""
+
+    def __init__(self, port: int, presses: list[Press], pairing=None) -> None:  # noqa: ANN001
         super().__init__(daemon=True)
         self.client = HeadsetEndpoint(("127.0.0.1", port), host="127.0.0.1", port=0, pairing=pairing)
-        self.timeline = sorted(timeline)
-        self.duration_s = duration_s
+        self.pending = list(presses)
         self.states: list[EpisodeState] = []
+        self.stop = threading.Event()
 
     def run(self) -> None:
         scene, last, buttons = HeadsetScene(), None, Buttons()
-        start = time.monotonic()
-        pending = list(self.timeline)
-        while time.monotonic() - start < self.duration_s:
+        left = False  # the episode seen is no longer the one of the previous press
+        pressed_at = 0.0  # the episode's elapsed time seen at the previous press (a new recording starts below it)
+        frames = 0  # goal frames sent while the next press's state held
+        end = time.monotonic() + 300  # a hang guard only: the session stops it
+        while not self.stop.is_set() and time.monotonic() < end:
             for u in self.client.poll():
                 scene.apply(u)
                 last = u
                 if not self.states or self.states[-1] != u.episode.state:
                     self.states.append(u.episode.state)
-            while pending and time.monotonic() - start >= pending[0][0]:
-                buttons = buttons.press(pending.pop(0)[1])
+            if self.pending and last is not None:
+                state, index, fresh, button = self.pending[0]
+                here = last.episode.state == state and last.episode.index == index
+                left = left or not here or last.episode.elapsed_s < pressed_at
+                if here and (left or not fresh):
+                    frames += 1
+                    if frames > FRAMES:
+                        buttons = buttons.press(button)
+                        self.pending.pop(0)
+                        left, frames, pressed_at = False, 0, last.episode.elapsed_s
+                else:
+                    frames = 0
             goal = last.hand_pose if last is not None else None
             self.client.send(HeadsetFrame(
                 goal_pose=goal if goal is not None else HeadsetFrame().goal_pose, gripper_width=0.04,
@@ -46,29 +68,35 @@ class ButtonHeadset(threading.Thread):
         self.client.close()
 
 
-def _session(tmp_path: Path, timeline, duration_s: float, terminal=(), episodes=None):
+def _session(tmp_path: Path, presses: list[Press], episodes: int, terminal: Terminal | None = None):
+    """A session until `episodes` episodes have ended (or the terminal's script ends it)."""
     recipe = load_recipe("pick_place")
-    config = SessionConfig(out_dir=tmp_path, episodes=episodes, operator="test", headset="udp", reset_time_s=0.3)
+    config = SessionConfig(out_dir=tmp_path, operator="test", headset="udp", reset_time_s=0.3)
+    script = terminal or Terminal([(ended(episodes), None)])
     with open_station(recipe, host="127.0.0.1", port=0) as station:
-        end = time.monotonic() + duration_s + 0.5
-        manager = EpisodeManager(station, config, should_stop=lambda: time.monotonic() > end)
-        headset = ButtonHeadset(station.transport.address[1], timeline, duration_s, pairing=station.transport.pairing)
+        manager = EpisodeManager(station, config, should_stop=script.should_stop)
+        script.manager = manager
+        headset = ButtonHeadset(station.transport.address[1], presses, pairing=station.transport.pairing)
         headset.start()
-        for at, command in terminal:
-            threading.Timer(at, manager.submit, args=(command,)).start()
-        summary = manager.run()
-        headset.join(timeout=5)
+        try:
+            summary = manager.run()
+        finally:
+            headset.stop.set()
+            headset.join(timeout=10)
+    assert script.timed_out_at is None, f"the session never got to step {script.timed_out_at}: {summary}"
+    assert not headset.pending, f"presses never made: {headset.pending}"
     return summary, headset
 
 
 def test_headset_buttons_start_label_discard_and_rerecord(tmp_path: Path) -> None:
-    timeline = [
-        (0.5, "start_stop"), (1.5, "success"),      # episode 1: marked success by the operator
-        (2.3, "start_stop"), (3.2, "discard"),      # episode 2: discarded, to be re-recorded
-        (4.0, "start_stop"), (5.0, "failure"),      # episode 3: marked failure
-        (5.8, "start_stop"), (6.8, "start_stop"),   # episode 4: stopped; the sim's recipe labels it
+    idle, recording = EpisodeState.IDLE, EpisodeState.RECORDING
+    presses = [
+        (idle, 1, False, "start_stop"), (recording, 1, True, "success"),  # episode 1: marked success by the operator
+        (idle, 2, True, "start_stop"), (recording, 2, True, "discard"),  # episode 2: discarded, to be re-recorded
+        (recording, 2, True, "failure"),  # its re-recording (started by itself after the reset): marked failure
+        (idle, 3, True, "start_stop"), (recording, 3, True, "start_stop"),  # episode 3: stopped; the sim's recipe labels it
     ]
-    summary, headset = _session(tmp_path, timeline, 7.6)
+    summary, headset = _session(tmp_path, presses, episodes=4)
     labels = [e.label for e in summary.episodes]
     assert labels[:3] == ["success", "discarded", "failure"]
     assert labels[3] == "failure"  # the block was never moved: the recipe says failure
@@ -83,8 +111,20 @@ def test_headset_buttons_start_label_discard_and_rerecord(tmp_path: Path) -> Non
 
 
 def test_terminal_commands_and_pause(tmp_path: Path) -> None:
-    terminal = [(0.6, "start_stop"), (1.2, "pause"), (1.8, "pause"), (2.6, "success"), (3.2, "quit")]
-    summary, _headset = _session(tmp_path, [], 4.0, terminal=terminal)
+    paused_at: list[int] = []  # the goals received when the pause was first seen
+
+    def held_while_paused(m: EpisodeManager) -> bool:  # paused, and goals kept coming (held, not applied)
+        if not m.station.paused:
+            return False
+        if not paused_at:
+            paused_at.append(m.station.stats.goals_received)
+        return m.station.stats.goals_received >= paused_at[0] + 10
+
+    driven = recording_for(0.4, goals=True)
+    terminal = Terminal([(live, "start_stop"), (recording_for(0.4), "pause"), (held_while_paused, "pause"),
+                         (lambda m: not m.station.paused and driven(m), "success"),
+                         (ended(1), "quit"), (lambda m: False, None)])  # quit ends it
+    summary, _headset = _session(tmp_path, [], episodes=1, terminal=terminal)
     assert summary.quit
     assert [e.label for e in summary.episodes] == ["success"]
     ep = read_episode(summary.episodes[0].path)

@@ -163,7 +163,8 @@ def test_a_station_recording_replays_exactly(recorded):
     r = replay_mcap(recorded, speed=0)
     assert r["timing"] == "steps"
     assert r["success"] is True and r["recorded_success"] is True
-    assert r["compared_states"] > 1000
+    # every recorded state compared (how many ticks the episode had is the machine's: fewer when loaded)
+    assert r["compared_states"] == inspect_file(recorded)["channels"][ch.ROBOT_STATE]["count"] > 0
     assert r["ee_max_mm"] <= EXACT_MM and r["gripper_rms_mm"] <= EXACT_MM
     assert set(r["object_final_error_mm"]) == {"block_1", "block_2"}
     assert all(v <= EXACT_MM for v in r["object_final_error_mm"].values()), r["object_final_error_mm"]
@@ -175,7 +176,7 @@ def test_a_station_recording_replays_exactly(recorded):
 def test_a_recovered_recording_replays_exactly_too(recorded, tmp_path):
     out = tmp_path / "recovered.mcap"
     summary = recover(recorded, out)
-    assert summary.messages > 1000
+    assert summary.messages == inspect_file(recorded)["messages"]  # a complete file: every message of it
     r = replay_mcap(out, speed=0)
     assert r["timing"] == "steps" and r["ee_max_mm"] <= EXACT_MM
     assert all(v <= EXACT_MM for v in r["object_final_error_mm"].values())

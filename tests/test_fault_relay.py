@@ -30,14 +30,25 @@ def _pair() -> tuple[socket.socket, socket.socket]:
     return a, b
 
 
-def _receive_all(sock: socket.socket, quiet_s: float = 0.3) -> list[bytes]:
+def _settled(relay: FaultRelay, sent: int) -> bool:
+    """The relay has read all `sent` datagrams headed for the station and holds none of them back."""
+    up = relay.stats()["upstream"]
+    held = up["received"] - up["blacked_out"] - up["dropped"] + up["duplicated"] - up["delivered"] - up["send_errors"]
+    return up["received"] >= sent and held == 0
+
+
+def _receive_all(sock: socket.socket, relay: FaultRelay, sent: int, quiet_s: float = 0.3) -> list[bytes]:
+    """What the relay delivers to `sock` of `sent` datagrams: until it has read them all, holds none
+    back, and `quiet_s` passed without one (a stalled relay thread is waited for, up to a hang guard)."""
     sock.settimeout(quiet_s)
-    out = []
+    out: list[bytes] = []
+    end = time.monotonic() + 60
     while True:
         try:
             out.append(sock.recv(65535))
         except socket.timeout:
-            return out
+            if _settled(relay, sent) or time.monotonic() > end:
+                return out
 
 
 def _v1(seq: int) -> bytes:
@@ -54,7 +65,7 @@ def test_a_clean_relay_forwards_both_ways_in_order() -> None:
     with FaultRelay(station.getsockname()).start() as relay:
         for i in range(1, 51):
             headset.sendto(_v1(i), relay.address)
-        got = _receive_all(station)
+        got = _receive_all(station, relay, 50)
         assert got == [_v1(i) for i in range(1, 51)]
         station.sendto(b"reply", relay.station_side)  # the station answers whoever sent
         assert headset.recv(100) == b"reply"
@@ -70,7 +81,7 @@ def test_loss_duplicates_and_reordering_are_what_the_model_says() -> None:
         for i in range(1, 401):
             headset.sendto(_v1(i), relay.address)
             time.sleep(0.001)
-        got = _receive_all(station)
+        got = _receive_all(station, relay, 400)
         up = relay.stats()["upstream"]
     assert up["received"] == 400
     assert 80 <= up["dropped"] <= 160  # ~30 %
@@ -83,15 +94,20 @@ def test_loss_duplicates_and_reordering_are_what_the_model_says() -> None:
 
 def test_a_blackout_drops_everything_both_ways_for_its_length() -> None:
     headset, station = _pair()
-    with FaultRelay(station.getsockname()).start() as relay:
+    now = [100.0]  # the relay's clock: a blackout's length is the relay's time, whenever its thread runs
+    with FaultRelay(station.getsockname(), clock=lambda: now[0]).start() as relay:
         headset.sendto(b"first", relay.address)
         assert station.recv(100) == b"first"
         relay.black_out(0.3)
         headset.sendto(b"lost", relay.address)
         station.sendto(b"lost too", relay.station_side)
-        time.sleep(0.4)
+        end = time.monotonic() + 60
+        while relay.stats()["upstream"]["received"] < 2 or relay.stats()["downstream"]["received"] < 1:
+            assert time.monotonic() < end, relay.stats()
+            time.sleep(0.01)
+        now[0] += 0.4
         headset.sendto(b"back", relay.address)
-        assert _receive_all(station) == [b"back"]
+        assert _receive_all(station, relay, 3) == [b"back"]
         st = relay.stats()
     assert st["upstream"]["blacked_out"] == 1 and st["downstream"]["blacked_out"] == 1
 
@@ -115,18 +131,16 @@ def test_a_station_through_a_bad_network_applies_no_stale_goal_holds_and_resumes
             driver = Driver(station, client=client)
             try:
                 with recording(station, path):
-                    for _ in range(40):  # hellos until one gets through the loss
-                        if driver.last is not None:
-                            break
-                        driver.send(None)
-                        driver.run(0.05)
+                    driver.run_until(lambda: driver.last is not None,  # hellos until one gets through the loss
+                                     lambda t, last: (None,) if last is None else None, rate_hz=20)
                     hand = engage(driver, 0.6)
                     driver.run(1.0, lambda t, last: (offset(hand, dy=0.05 * t), 0.04))  # moving through the faults
                     relay.black_out(0.6)  # the headset is cut off mid-motion: the deadman holds
                     driver.run(0.6, lambda t, last: (offset(hand, dy=0.05 + 0.05 * t), 0.04))
                     assert station.link_state == LinkState.HOLD
                     held = station.rig.backend.arm.get_pose().position
-                    driver.run(1.2, lambda t, last: (last.hand_pose, 0.04) if last is not None else None)  # re-engage at the hand
+                    driver.run_until(lambda: station.link_state == LinkState.LIVE,  # re-engage at the hand
+                                     lambda t, last: (last.hand_pose, 0.04) if last is not None else None, min_s=1.2)
                     assert station.link_state == LinkState.LIVE
                     assert np.linalg.norm(station.rig.backend.arm.get_pose().position - held) < 0.02
             finally:

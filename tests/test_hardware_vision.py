@@ -105,7 +105,7 @@ def test_a_hardware_session_sends_and_records_tracked_objects(six_axis, tag_vide
         station.begin_recording(McapTap(recorder, recipe, station.rig.cameras))
         driver.send(None)  # hello: the station sends the scene from now on
         seen: dict[str, np.ndarray] = {}
-        deadline = time.monotonic() + 8.0
+        deadline = time.monotonic() + 60.0  # a hang guard: it stops once every block was tracked
         while time.monotonic() < deadline and set(seen) != set(truth):
             driver.run(0.2)
             for obj in station.objects():
@@ -150,7 +150,7 @@ def test_a_hardware_rig_over_a_realsense(six_axis, monkeypatch) -> None:
     rig = make_rig(parse_recipe(copy.deepcopy(data)), objects="truth")
     try:
         rig.cameras.capture(time.time_ns(), ["tags"])
-        deadline, frames = time.monotonic() + 5.0, []
+        deadline, frames = time.monotonic() + 60.0, []  # a hang guard
         while not frames and time.monotonic() < deadline:
             time.sleep(0.05)
             frames = rig.cameras.frames()
@@ -176,7 +176,7 @@ def test_a_camera_that_stops_ends_its_thread_and_says_why(tag_video, tmp_path: P
     spec = recipe.cameras[0]
     vision = HardwareVision(recipe, record=[spec], detect=[spec])
     try:
-        deadline = time.monotonic() + 10.0
+        deadline = time.monotonic() + 60.0  # a hang guard: it stops at the error
         while vision.stats["tags"].error is None and time.monotonic() < deadline:
             time.sleep(0.05)
         stats = vision.stats["tags"]

@@ -67,7 +67,7 @@ def test_complete_file(tmp_path: Path) -> None:
 def killed_copy(path: Path, live: Path) -> None:
     """At `path`, the file a recording killed after its last flush leaves."""
     rec = record(live, None, close=False)
-    deadline = time.monotonic() + 20  # a hang guard only: we wait for the behaviour
+    deadline = time.monotonic() + 60  # a hang guard only: we wait for the behaviour
     while rec.flushed < 180:
         assert time.monotonic() < deadline, "the recorder never flushed"
         time.sleep(0.005)

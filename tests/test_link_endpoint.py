@@ -35,7 +35,7 @@ class FakeClock:
         return self.t
 
 
-def pump(ep, until: Callable[[list], bool], timeout: float = 3.0) -> list:  # type: ignore[no-untyped-def]
+def pump(ep, until: Callable[[list], bool], timeout: float = 60.0) -> list:  # type: ignore[no-untyped-def]
     """Poll `ep` until `until(messages so far)` holds (or give up after `timeout` s of real time)."""
     out: list = []
     deadline = time.monotonic() + timeout

@@ -34,22 +34,25 @@ def test_a_socket_error_holds_the_robot_is_recorded_and_the_headset_is_heard_aga
         link.on_notice = notices.append
         wire = link.wire  # the station link's own wire, as open_station binds it
         assert isinstance(wire, ReopeningUdpWire)
-        wire.retry_s = 1.0
+        wire.retry_s = 3.0  # well after the hold is seen, however slowly the loop sees it
         with recording(station, path):
             hand = engage(driver)
             driver.run(0.3, lambda t, last: (offset(hand, dz=0.02 * t), 0.04))
             _break_socket(wire.fileno())
-            driver.run(0.5, lambda t, last: (offset(hand, dz=0.006 + 0.02 * t), 0.04))  # sent, never heard
+            driver.run_until(lambda: station.safety.state == "link_lost",  # sent, never heard: the deadman holds
+                             lambda t, last: (offset(hand, dz=0.006 + 0.02 * t), 0.04), min_s=0.5)
             assert not wire.up and wire.errors == 1
             assert station.link_state == LinkState.HOLD and station.safety.state == "link_lost"
             held = station.rig.backend.arm.get_pose().position
             # the same headset keeps sending; once the socket is reopened it is heard again
-            driver.run(2.0, lambda t, last: (last.hand_pose, 0.04) if last is not None else None)
+            driver.run_until(lambda: wire.up and station.link_state == LinkState.LIVE and station.safety.state == "engaged",
+                             lambda t, last: (last.hand_pose, 0.04) if last is not None else None, min_s=2.0)
             assert wire.up and wire.reopens == 1
             assert station.link_state == LinkState.LIVE and station.safety.state == "engaged"
             assert np.linalg.norm(station.rig.backend.arm.get_pose().position - held) < 0.01
             goal = offset(driver.hand(), dy=0.03)
-            driver.run(1.0, lambda t, last: (goal, 0.04))
+            driver.run_until(lambda: np.linalg.norm(driver.hand().position - goal.position) < 0.006,
+                             lambda t, last: (goal, 0.04), min_s=1.0)
             assert np.linalg.norm(driver.hand().position - goal.position) < 0.006  # it drives again
         assert link.stats.socket_errors == 1
     ep = read_episode(path, [ch.LINK_EVENT, ch.LINK_STATS])

@@ -134,15 +134,14 @@ def test_a_released_session_hands_over_at_once_and_its_replays_count_as_replayed
 # ------------------------------------------------------------------ one driver at a time, over UDP
 
 
-def _poll_until(ep, pred, timeout_s: float = 2.0):  # noqa: ANN001, ANN202
+def _poll_until(ep, pred, timeout_s: float = 60.0):  # noqa: ANN001, ANN202 - a hang guard: it returns once pred holds
     end = time.monotonic() + timeout_s
     got = []
-    while time.monotonic() < end:
+    while True:  # polled at least once, however late this thread runs
         ep.wait_readable(0.02)
         got += ep.poll()
-        if pred(got):
+        if pred(got) or time.monotonic() >= end:
             return got
-    return got
 
 
 def test_a_second_headset_is_refused_and_told_until_the_first_releases() -> None:
@@ -155,7 +154,7 @@ def test_a_second_headset_is_refused_and_told_until_the_first_releases() -> None
         st_ep.send(StationUpdate(hand_pose=Pose([0.5, 0, 0.3])))
         assert _poll_until(one, lambda g: g)[0].goal.reason == BlockReason.NONE
         two.send(HeadsetFrame(goal_pose=Pose([0.2, 0, 0.3])))
-        assert _poll_until(st_ep, lambda g: False, 0.2) == [] and st_ep.stats.foreign == 1
+        assert _poll_until(st_ep, lambda g: g or st_ep.stats.foreign) == [] and st_ep.stats.foreign == 1
         told = _poll_until(two, lambda g: g)
         assert told and told[0].goal.status == GoalStatus.BLOCKED and told[0].goal.reason == BlockReason.OTHER_DRIVER
         assert told[0].drops.refused == 1 and st_ep.stats.refusals_sent == 1
@@ -217,7 +216,7 @@ def test_openvr_binds_to_the_first_address_heard_and_says_so() -> None:
             assert any("only from" in n and str(first.address[1]) in n for n in notices)
             now[0] = 60.0  # long silence: still nobody else
             other.send(HeadsetFrame(goal_pose=Pose([0.2, 0, 0.3])))
-            assert _poll_until(link, lambda g: False, 0.3) == [] and link.stats.foreign == 1
+            assert _poll_until(link, lambda g: g or link.stats.foreign) == [] and link.stats.foreign == 1
             first.send(HeadsetFrame(goal_pose=Pose([0.5, 0, 0.3])))  # the app restarted: same address
             assert len(_poll_until(link, lambda g: g)) == 1
             # a v1 datagram without the key does not take the port over from the openvr headset
@@ -225,7 +224,7 @@ def test_openvr_binds_to_the_first_address_heard_and_says_so() -> None:
             raw = UdpWire(LOCAL, 0)
             raw.send(_datagram(None), link.address)
             raw.close()
-            assert _poll_until(link, lambda g: False, 0.3) == [] and link.protocol == "openvr"
+            assert _poll_until(link, lambda g: g or link.stats.unauthenticated) == [] and link.protocol == "openvr"
             assert link.stats.unauthenticated == 1
         finally:
             first.close()
@@ -308,7 +307,9 @@ def test_forged_and_replayed_goals_from_another_process_never_move_the_sim_robot
             start = engage(driver)
             # the paired headset moves the hand 6 cm; everything it sends is captured
             driver.run(1.0, lambda t, last: (offset(start, dx=0.06 * min(t / 0.8, 1.0)), 0.04))
-            driver.run(0.5, lambda t, last: (offset(start, dx=0.06), 0.04))
+            # held there until the robot has followed and over 100 datagrams are captured (however slowly they go)
+            driver.run_until(lambda: np.linalg.norm(station.rig.backend.arm.get_pose().position - start.position) > 0.04
+                             and len(wire.sent) > 100, lambda t, last: (offset(start, dx=0.06), 0.04), min_s=0.5)
             moved = station.rig.backend.arm.get_pose()
             assert np.linalg.norm(moved.position - start.position) > 0.04  # the captured goals moved the robot
             captured = list(wire.sent)
@@ -348,7 +349,8 @@ def test_forged_and_replayed_goals_from_another_process_never_move_the_sim_robot
         again = Driver(station, client=HeadsetEndpoint(link.address, host=LOCAL, port=0, pairing=Pairing(link.pairing.code)))
         try:
             hand = engage(again)
-            again.run(1.0, lambda t, last: (offset(hand, dx=-0.03 * min(t / 0.6, 1.0)), 0.04))
+            again.run_until(lambda: np.linalg.norm(station.rig.backend.arm.get_pose().position - hand.position) > 0.02,
+                            lambda t, last: (offset(hand, dx=-0.03 * min(t / 0.6, 1.0)), 0.04), min_s=1.0)
             assert np.linalg.norm(station.rig.backend.arm.get_pose().position - hand.position) > 0.02
             assert link.stats.sessions == 2
         finally:

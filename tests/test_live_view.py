@@ -68,11 +68,24 @@ def test_a_client_receives_the_scene_while_recording(tmp_path: Path) -> None:
     live = LiveView("127.0.0.1", 0)
     client = FoxgloveClient(live.port)
     client.start()
-    assert client.connected.wait(10)
+    assert client.connected.wait(60)
+
+    def enough() -> bool:  # the scene and the robot, over a while
+        scenes, states = client.received.get(ch.SCENE, []), client.received.get(ch.ROBOT_STATE, [])
+        return len(scenes) > 10 and len(states) > 50
+
+    def stop_when_seen(manager) -> None:  # noqa: ANN001 - the episode lasts until the client has seen enough
+        def watch() -> None:
+            end = time.monotonic() + 120  # a hang guard: however slowly a loaded machine gets there
+            while not enough() and time.monotonic() < end:
+                time.sleep(0.05)
+            manager.submit("start_stop")
+        threading.Thread(target=watch, daemon=True).start()
+
     try:
         summary = run_record(load_recipe("stack_blocks"), headset="sim", operator="scripted", host="127.0.0.1",
-                             port=0, episodes=1, out_dir=tmp_path, time_limit_s=3.0, reset_time_s=0.0, live=live)
-        time.sleep(0.5)  # the last messages on their way
+                             port=0, episodes=1, out_dir=tmp_path, time_limit_s=150.0, reset_time_s=0.0, live=live,
+                             on_manager=stop_when_seen)
     finally:
         client.stop.set()
         client.join(5)

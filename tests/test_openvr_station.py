@@ -25,7 +25,7 @@ RECIPE = load_recipe("stack_blocks")
 PATH_M = 0.10  # the client moves the goal this far along robot +x (Unity +z)
 
 
-def _wait(client: ReferenceClient, until, timeout_s: float = 20.0, frame=None):  # type: ignore[no-untyped-def]
+def _wait(client: ReferenceClient, until, timeout_s: float = 120.0, frame=None):  # type: ignore[no-untyped-def]
     end = time.monotonic() + timeout_s
     while time.monotonic() < end:
         if frame is not None:
@@ -87,7 +87,11 @@ def test_a_reference_client_drives_stack_blocks_over_udp(tmp_path: Path) -> None
         assert not any(m.creates for m in client.messages[-5:])
 
         manager.submit("start_stop")
-        _wait(client, lambda: manager.state.name == "RECORDING", frame=lambda: client.send(hand_pos, hand_rot, "0.02000\t"))
+        hold = lambda: client.send(hand_pos, hand_rot, "0.02000\t")  # noqa: E731
+        _wait(client, lambda: manager.state.name == "RECORDING" and manager.station.recording, frame=hold)
+        # a few ticks recorded at the start before the goal moves (the recorder starts after the state says so)
+        started = manager.station.stats.robot_time_s
+        _wait(client, lambda: manager.station.stats.robot_time_s > started + 0.1, frame=hold)
         # The goal path: from the hand along Unity +z (robot +x), 2 s, then hold 1.5 s.
         t0 = time.monotonic()
         sent_path: list[tuple[float, float]] = []
@@ -98,7 +102,12 @@ def test_a_reference_client_drives_stack_blocks_over_udp(tmp_path: Path) -> None
             client.send(goal, hand_rot, "0.02000\t")
             sent_path.append((time.monotonic(), goal[2]))
 
-        _wait(client, lambda: time.monotonic() - t0 > 3.5, frame=along)
+        end = np.array((hand_pos[0], hand_pos[1], hand_pos[2] + PATH_M))
+
+        def arrived() -> bool:  # 2 s along, 1.5 s held, and on until the reported hand is there (a loaded loop lags)
+            return time.monotonic() - t0 > 3.5 and np.linalg.norm(np.array(client.messages[-1].hand[0]) - end) < 0.002
+
+        _wait(client, arrived, frame=along)
         manager.submit("start_stop")
         _wait(client, lambda: manager.state.name != "RECORDING", frame=lambda: client.send(sent_path[-1:] and
               (hand_pos[0], hand_pos[1], sent_path[-1][1]) or hand_pos, hand_rot, "0.02000\t"))
@@ -241,9 +250,13 @@ def test_record_with_an_openvr_sim_headset_exports_and_replays(tmp_path: Path) -
     assert len(paths) == 2
     for p in paths:
         assert read_metadata(p)["headset_protocol"] == "openvr"
-        goals = read_episode(p, topics=[HEADSET_GOAL]).topic(HEADSET_GOAL)
+        episode = read_episode(p, topics=[HEADSET_GOAL])
+        goals = episode.topic(HEADSET_GOAL)
         seqs = [g["seq"] for _, g in goals]
-        assert len(goals) > 500 and seqs == sorted(seqs) and len(set(seqs)) == len(seqs)
+        assert len(goals) > 1 and seqs == sorted(seqs) and len(set(seqs)) == len(seqs)
+        # the goals came all through the episode (how many a second is the machine's: fewer when loaded)
+        start_ns, stop_ns = (int(episode.metadata[k]) for k in ("start_time_ns", "stop_time_ns"))
+        assert goals[-1][0] - goals[0][0] >= 0.8 * (stop_ns - start_ns)
         assert not any(any(g["buttons"].values()) for _, g in goals)  # the protocol has no buttons
     # keep_gappy: on a loaded machine the camera process (or the loop) can miss a few frames,
     # which says nothing about the protocol

@@ -15,7 +15,7 @@ from democollect.robots.registry import hand_kinds, make_hand
 from tests.fake_pi import FakePi
 
 
-def _wait(cond, timeout_s: float = 5.0) -> None:  # type: ignore[no-untyped-def]
+def _wait(cond, timeout_s: float = 60.0) -> None:  # type: ignore[no-untyped-def] - a hang guard: returns once cond holds
     end = time.monotonic() + timeout_s
     while time.monotonic() < end:
         if cond():
@@ -96,11 +96,18 @@ def test_finger_bends_from_the_headset_reach_the_pi_and_are_recorded_and_exporte
 
         manager.submit("start_stop")
         _wait(lambda: manager.state.name == "RECORDING", 30)
-        t0 = time.monotonic()
-        while time.monotonic() - t0 < 2.0:
-            client.send(hand_pos, hand_rot, fingers(min((time.monotonic() - t0) / 1.5, 1.0)))
-            client.receive()
-            time.sleep(1 / 90)
+        # the thumb closes in 60 steps, each sent (at 90 frames a second) until the Pi has it, then stays
+        # closed a while: stepped by what reached the Pi, not by the clock (a loaded machine's station
+        # takes fewer of the frames a second, and the hand sends a changed goal only)
+        for k in [*range(61), *[60] * 45]:
+            seen, end = pi.count, time.monotonic() + 60
+            while True:
+                client.send(hand_pos, hand_rot, fingers(k / 60))
+                client.receive()
+                time.sleep(1 / 90)
+                if k == 60 and seen >= 61 or pi.count > seen:  # (closed: no new goal to wait for)
+                    break
+                assert time.monotonic() < end, f"step {k}: {pi.count} goals reached the Pi"
         manager.submit("start_stop")
         _wait(lambda: manager.state.name != "RECORDING", 30)
         manager.submit("quit")

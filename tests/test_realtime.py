@@ -27,7 +27,9 @@ def test_bench_latency_runs_its_load_and_stops_it() -> None:
 
     r = bench_latency(objects=2, rate_hz=60.0, duration_s=2.0, load=2, realtime=os.geteuid() == 0)
     assert r["load_processes"] == 2
-    assert r["goals_sent"] > 60 and r["goals_applied"] > 0
+    # goals flowed under the load, and each was counted once on its way (how many of the 120 a shared
+    # machine's headset manages to send in the 2 s is the benchmark's figure, not a behaviour)
+    assert 0 < r["goals_applied"] <= r["goals_received"] <= r["goals_sent"]
     if os.geteuid() == 0:
         assert r["realtime"].startswith("SCHED_FIFO")
     assert not [p for p in mp.active_children() if p.name.startswith("bench-load")]

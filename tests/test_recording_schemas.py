@@ -79,6 +79,8 @@ def _record(path: Path) -> None:
         recorder = Recorder(path, {"task": recipe.name, "recipe": recipe.to_yaml(), "start_time_ns": str(time.time_ns())})
         recorder.log(ch.EPISODE_EVENT, streams.episode_event("start", 1), time.time_ns())
         station.begin_recording(McapTap(recorder, recipe, station.rig.cameras))
+        counts = station.rig.tracker.tracker.counts  # the tag tracker's, on the detector process's detections
+        detected = counts.detections
 
         span = WALL_X + 0.08 - start.position[0]  # 8 cm beyond the wall: less than the jump threshold
         out_s = span / SPEED
@@ -90,12 +92,15 @@ def _record(path: Path) -> None:
         driver.run(2 * out_s + 0.3, push)  # rejected_wall: blocked at the wall
         station.safety.mode = "clamp"  # the same filter, now clamping (read per goal)
         driver.run(2 * out_s + 0.3, push)  # clamped: stopped at the wall, sliding
-        driver.run(0.5)  # silence beyond link_timeout: held_link_lost
-        _follow_hand(driver, 0.4)  # reengaged
+        # each of these on until the loop has done it, however slowly a loaded machine gets there
+        driver.run_until(lambda: station.safety.state == "link_lost", min_s=0.5)  # silence beyond link_timeout: held_link_lost
+        _follow_hand(driver, 0.4, lambda: station.safety.state == "engaged")  # reengaged
         station.set_paused(True)
-        _follow_hand(driver, 0.2)  # held_paused
+        goals = station.stats.goals_received
+        _follow_hand(driver, 0.2, lambda: station.stats.goals_received > goals)  # held_paused
         station.set_paused(False)
-        _follow_hand(driver, 0.4)  # unpaused, then reengaged
+        _follow_hand(driver, 0.4, lambda: station.safety.state == "engaged")  # unpaused, then reengaged
+        _follow_hand(driver, 0.0, lambda: counts.detections > detected)  # the detector's finds are recorded too
 
         station.end_recording()
         t_ns = time.time_ns()
@@ -105,8 +110,8 @@ def _record(path: Path) -> None:
     assert summary.complete and not summary.failed
 
 
-def _follow_hand(driver: Driver, seconds: float) -> None:
-    driver.run(seconds, lambda t, last: (last.hand_pose, last.gripper_width) if last else None)
+def _follow_hand(driver: Driver, seconds: float, done=lambda: True) -> None:  # noqa: ANN001
+    driver.run_until(done, lambda t, last: (last.hand_pose, last.gripper_width) if last else None, min_s=seconds)
 
 
 @pytest.fixture(scope="module")

@@ -12,6 +12,7 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from democollect.bench.record_bench import sample_tick
@@ -65,8 +66,9 @@ def test_kill_9_then_recover_loses_at_most_the_last_second(tmp_path: Path) -> No
     try:
         deadline = time.monotonic() + 60
         # Kill 2.8 s into the recording, at a time unrelated to the flushes: 0.8 s after the
-        # second one, so a recorder that flushed less often than every second loses more.
-        while not (reports and reports[-1][1] - reports[0][1] > 2.8e9):
+        # second one, so a recorder that flushed less often than every second loses more (and
+        # on, however long a loaded machine takes, until the recorder has said it flushed twice).
+        while not (reports and reports[-1][1] - reports[0][1] > 2.8e9 and len({r[2] for r in reports} - {0}) >= 2):
             assert proc.poll() is None, "the recording process died"
             assert time.monotonic() < deadline, "the recording process made no progress"
             time.sleep(0.02)
@@ -96,8 +98,15 @@ def test_kill_9_then_recover_loses_at_most_the_last_second(tmp_path: Path) -> No
     assert ep.label is None and ep.recovery["source_complete"] == "false"
     last_kept_ns = ep.topic(ch.HEADSET_GOAL)[-1][0]
     lost_s = (last_logged_ns - last_kept_ns) / 1e9
-    # Flushes come every 1 s; the 0.5 s margin covers a writer thread stalled by a busy machine.
-    assert lost_s <= 1.5, f"lost {lost_s:.2f} s"
+    # Lost: at most what was logged since the last flush, as the recorder reported its flushes in
+    # this run (a loaded machine's writer can flush late; then it is later, not more, that counts).
+    # The last flush came after the last report that did not show it yet, with everything logged by
+    # then (0.5 s for the writer's queue); and the flushes came about every second.
+    seen = [(t, flushed) for _i, t, flushed in reports]
+    firsts = [k for k in range(1, len(seen)) if seen[k][1] != seen[k - 1][1]]  # reports first showing a flush
+    before_last = seen[firsts[-1] - 1][0]
+    assert lost_s <= (last_logged_ns - before_last) / 1e9 + 0.5, f"lost {lost_s:.2f} s"
+    assert float(np.median(np.diff([seen[k][0] for k in firsts]))) / 1e9 <= 1.5
     assert inspect_file(out.output)["complete"] is True
 
 

@@ -45,12 +45,41 @@ def _png(page) -> np.ndarray:  # noqa: ANN001
     return np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB")).astype(float)
 
 
+def _frames(page, n: int = 2) -> None:  # noqa: ANN001
+    """Wait until the page has drawn `n` more frames (a loaded machine draws few a second)."""
+    drawn = page.evaluate("window.democollect.frameStats.frames")
+    page.wait_for_function(f"window.democollect.frameStats.frames >= {drawn + n}", timeout=60_000)
+
+
+def _until(page, done, what: str, timeout_s: float = 60.0) -> None:  # noqa: ANN001
+    """Wait (letting the page run) until `done()`: for what must happen, however slowly."""
+    for _ in range(int(timeout_s * 10)):
+        if done():
+            return
+        page.wait_for_timeout(100)
+    raise AssertionError(f"{what}: not after {timeout_s:.0f} s")
+
+
+def _hold(page, button: str, done, what: str) -> None:  # noqa: ANN001
+    """Press an emulated controller button ("right.a-button") and hold it until `done()`, then let go
+    (and let the page see it let go). The page reads the buttons once a drawn frame: a press of a
+    fixed 200 ms can fall between two frames of a loaded machine."""
+    hand, name = button.split(".")
+    pad = f"window.democollect.xrDevice.controllers.{hand}"
+    page.evaluate(f"{pad}.updateButtonValue('{name}', 1)")
+    try:
+        _until(page, done, what)
+    finally:
+        page.evaluate(f"{pad}.updateButtonValue('{name}', 0)")
+    _frames(page)
+
+
 def test_the_page_draws_every_object_where_the_station_placed_it(tmp_path: Path) -> None:
     with web_record_session(tmp_path) as s, browser_page() as page:
         _open(page, s.url)
-        page.wait_for_function("window.democollect.world.objects.size >= 4", timeout=30_000)
+        page.wait_for_function("window.democollect.world.objects.size >= 4", timeout=60_000)
         page.evaluate("window.democollect.desktop.gizmo.getHelper().visible = false")  # the gizmo may cover a block
-        page.wait_for_timeout(300)
+        _frames(page)  # drawn without it
         drawn = page.evaluate("""() => Object.fromEntries([...window.democollect.world.objects].map(([k, m]) =>
             [k, {p: m.position.toArray(), color: m.userData.color, screen: window.democollect.project(k)}]))""")
         placed = {o.key: o.pose.position for o in s.manager.station.objects()}
@@ -140,7 +169,7 @@ def test_the_page_codec_is_the_station_codec_byte_for_byte(tmp_path: Path) -> No
         # a page with a wrong pairing code is refused, says so, and the station counts it
         intruder = page.context.new_page()
         intruder.goto(re.sub(r"token=[\w-]+", "token=WRONG-2222", s.url))
-        intruder.wait_for_function("document.getElementById('hud').textContent.includes('cannot connect')", timeout=30_000)
+        intruder.wait_for_function("document.getElementById('hud').textContent.includes('cannot connect')", timeout=60_000)
         assert s.manager.station.transport.web.refused >= 1
 
 
@@ -152,7 +181,7 @@ def _goals_and_states(path: Path) -> tuple[np.ndarray, np.ndarray, list[dict]]:
     return goals, states, events
 
 
-def _wait_state(s, state: EpisodeState, page, timeout_s: float = 30.0) -> None:  # noqa: ANN001
+def _wait_state(s, state: EpisodeState, page, timeout_s: float = 60.0) -> None:  # noqa: ANN001
     for _ in range(int(timeout_s * 10)):
         if s.manager.state == state:
             return
@@ -163,7 +192,7 @@ def _wait_state(s, state: EpisodeState, page, timeout_s: float = 30.0) -> None: 
 def _start_from_terminal(s, page) -> None:  # noqa: ANN001
     """Press s on the station's terminal until the episode starts (it refuses while the link is
     on hold, which a loaded machine drawing a few frames a second can make it for a moment)."""
-    for _ in range(20):
+    for _ in range(60):
         s.manager.submit("start_stop")
         for _ in range(10):
             page.wait_for_timeout(100)
@@ -175,14 +204,14 @@ def _start_from_terminal(s, page) -> None:  # noqa: ANN001
 def test_the_desktop_gizmo_drives_the_sim_arm_and_the_recording_follows(tmp_path: Path) -> None:
     with web_record_session(tmp_path, episodes=1) as s, browser_page(800, 600) as page:  # room beside the panel
         _open(page, s.url)
-        page.wait_for_timeout(500)
+        _until(page, lambda: s.manager.station.link_state == LinkState.LIVE, "the page's goals heard")
         page.keyboard.press("s")  # start, as on the terminal
         _wait_state(s, EpisodeState.RECORDING, page)
         # the mouse: drag the gizmo's x arrow (three +x: world right, -y) 30 px
         centre = page.evaluate("window.democollect.project('goal')")
         x, y = centre["x"] + 40, centre["y"]
         page.mouse.move(x, y)
-        page.wait_for_function("window.democollect.desktop.gizmo.axis === 'X'", timeout=10_000)
+        page.wait_for_function("window.democollect.desktop.gizmo.axis === 'X'", timeout=60_000)
         before = page.evaluate("window.democollect.world.goal.position.toArray()")
         page.mouse.down()
         for i in range(1, 11):
@@ -191,14 +220,21 @@ def test_the_desktop_gizmo_drives_the_sim_arm_and_the_recording_follows(tmp_path
         page.mouse.up()
         dragged = np.array(page.evaluate("window.democollect.world.goal.position.toArray()")) - before
         assert dragged[0] > 0.02 and abs(dragged[1]) < 1e-6 and abs(dragged[2]) < 1e-6
-        # the keys: forward (world +x) at 0.15 m/s, then close the gripper
+        # the keys: forward (world +x = three -z) at 0.15 m/s, then close the gripper: each held for its
+        # time and on until it has done so (each frame moves the goal at most 0.1 s worth: less when late)
+        z = page.evaluate("window.democollect.world.goal.position.z")
         page.keyboard.down("ArrowUp")
         page.wait_for_timeout(1000)
+        page.wait_for_function(f"window.democollect.world.goal.position.z < {z - 0.06}", timeout=60_000)
         page.keyboard.up("ArrowUp")
+        width = page.evaluate("window.democollect.desktop.width")
         page.keyboard.down("[")
         page.wait_for_timeout(600)
+        page.wait_for_function(f"window.democollect.desktop.width < {width - 0.03}", timeout=60_000)
         page.keyboard.up("[")
-        page.wait_for_timeout(1500)  # the arm catches up
+        # the arm catches up: the hand the station reports is at the goal
+        page.wait_for_function("window.democollect.world.hand.position.distanceTo(window.democollect.world.goal.position)"
+                               " < 0.01", timeout=60_000)
         page.keyboard.press("s")  # stop: the sim labels it
         s.thread.join(60)
     assert s.error is None and s.summary.error is None
@@ -219,37 +255,30 @@ def test_an_emulated_xr_session_maps_the_controller_to_the_goal_and_works_the_bu
         page.goto(s.url + "&emulate=quest3")
         page.wait_for_function("window.democollect && window.democollect.ready", timeout=60_000)
         page.click("#enter-vr")
-        page.wait_for_function("window.democollect.state.immersive === 'immersive-vr'", timeout=30_000)
-        page.wait_for_function("window.democollect.state.update !== null", timeout=30_000)
+        page.wait_for_function("window.democollect.state.immersive === 'immersive-vr'", timeout=60_000)
+        page.wait_for_function("window.democollect.state.update !== null", timeout=60_000)
         dev = "window.democollect.xrDevice.controllers"
         page.evaluate(f"{dev}.right.position.set(0.2, 1.1, -0.3)")
-        page.wait_for_timeout(300)
-        page.evaluate(f"{dev}.right.updateButtonValue('a-button', 1)")  # A: start
-        page.wait_for_timeout(200)
-        page.evaluate(f"{dev}.right.updateButtonValue('a-button', 0)")
-        _wait_state(s, EpisodeState.RECORDING, page)
+        _until(page, lambda: s.manager.station.link_state == LinkState.LIVE, "the page's goals heard")
+        _hold(page, "right.a-button", lambda: s.manager.state == EpisodeState.RECORDING, "A: start")
         page.evaluate(f"{dev}.right.updateButtonValue('squeeze', 1)")  # the clutch closes: the goal keeps its offset
-        page.wait_for_timeout(300)
+        page.wait_for_function("window.democollect.xr.offset !== null", timeout=60_000)
         before = page.evaluate("window.democollect.world.goal.position.toArray()")
         # forward 8 cm (three -z = world +x), up 5 cm; trigger fully: gripper closed
         page.evaluate(f"{dev}.right.position.set(0.2, 1.15, -0.38); {dev}.right.updateButtonValue('trigger', 1)")
-        page.wait_for_timeout(800)
+        page.wait_for_function(f"window.democollect.world.goal.position.clone().fromArray({before})"
+                               ".distanceTo(window.democollect.world.goal.position) > 0.09", timeout=60_000)
+        _frames(page)  # (and sent)
         after = page.evaluate("window.democollect.world.goal.position.toArray()")
         page.evaluate(f"{dev}.right.updateButtonValue('squeeze', 0)")  # released: the goal stays
         page.evaluate(f"{dev}.right.position.set(0.0, 1.0, 0.0)")
-        page.wait_for_timeout(300)
+        page.wait_for_function("window.democollect.xr.offset === null", timeout=60_000)
+        _frames(page)
         held = page.evaluate("window.democollect.world.goal.position.toArray()")
-        page.evaluate(f"{dev}.right.updateButtonValue('b-button', 1)")  # B: pause
-        page.wait_for_timeout(200)
-        page.evaluate(f"{dev}.right.updateButtonValue('b-button', 0)")
-        page.wait_for_function("window.democollect.state.update.episode.paused === true", timeout=10_000)
-        page.evaluate(f"{dev}.right.updateButtonValue('b-button', 1)")  # and on again
-        page.wait_for_timeout(200)
-        page.evaluate(f"{dev}.right.updateButtonValue('b-button', 0)")
-        page.wait_for_function("window.democollect.state.update.episode.paused === false", timeout=10_000)
-        page.evaluate(f"{dev}.left.updateButtonValue('x-button', 1)")  # X: success (labels and ends it)
-        page.wait_for_timeout(200)
-        page.evaluate(f"{dev}.left.updateButtonValue('x-button', 0)")
+        paused = "window.democollect.state.update.episode.paused"
+        _hold(page, "right.b-button", lambda: page.evaluate(f"{paused} === true"), "B: pause")
+        _hold(page, "right.b-button", lambda: page.evaluate(f"{paused} === false"), "B: on again")
+        _hold(page, "left.x-button", lambda: s.manager.state != EpisodeState.RECORDING, "X: success (labels and ends it)")
         s.thread.join(60)
     assert np.allclose(np.array(after) - np.array(before), [0.0, 0.05, -0.08], atol=2e-3)
     assert np.allclose(held, after, atol=1e-6)
@@ -272,32 +301,43 @@ def test_a_blocked_goal_turns_red_and_pulses_and_tracked_hands_send_finger_bends
         page.wait_for_function("window.democollect && window.democollect.ready", timeout=60_000)
         page.click("#enter-vr")
         page.wait_for_function("window.democollect.state.immersive === 'immersive-vr' && window.democollect.state.update",
-                               timeout=30_000)
+                               timeout=60_000)
         dev = "window.democollect.xrDevice"
         page.evaluate(f"{dev}.controllers.right.position.set(0.2, 1.1, -0.3)")
-        page.wait_for_timeout(300)
+        _frames(page)
         _start_from_terminal(s, page)  # from the station's terminal this time
         page.evaluate(f"{dev}.controllers.right.updateButtonValue('squeeze', 1)")
-        page.wait_for_timeout(200)
+        page.wait_for_function("window.democollect.xr.offset !== null", timeout=60_000)
+        y = page.evaluate("window.democollect.world.goal.position.y")
         for i in range(1, 13):  # down through the table, 4 cm a step (no jump): the floor wall rejects it
             page.evaluate(f"{dev}.controllers.right.position.set(0.2, {1.1 - 0.04 * i}, -0.3)")
-            page.wait_for_timeout(120)
+            # each step drawn and sent before the next (a loaded machine's frames are far apart)
+            page.wait_for_function(f"window.democollect.world.goal.position.y < {y - 0.04 * i + 0.005}", timeout=60_000)
+            _frames(page, 1)
         # the first goal past the floor is rejected at the wall; those after it, further from the held
         # pose, as jumps: blocked either way
         shown = page.wait_for_function("""() => { const d = window.democollect;
             if (d.state.update.goal.status !== 'blocked' || !d.xr.pulses) return null;
             return {color: d.world.goal.userData.material.color.getHex(), reason: d.state.update.goal.reason}; }""",
-                                       timeout=20_000).json_value()
+                                       timeout=60_000).json_value()
         assert shown["color"] == 0xFF2222 and shown["reason"] in ("workspace walls", "jump")
-        page.wait_for_function("document.getElementById('hud').textContent.includes('goal blocked: ')", timeout=20_000)
+        page.wait_for_function("document.getElementById('hud').textContent.includes('goal blocked: ')", timeout=60_000)
         page.evaluate(f"{dev}.controllers.right.updateButtonValue('squeeze', 0)")
         # hand tracking: the right hand is the controller, its pinch the gripper
         page.evaluate(f"{dev}.primaryInputMode = 'hand'; {dev}.hands.right.updatePinchValue(0)")
         page.wait_for_timeout(600)
+        page.wait_for_function("window.democollect.xr.bends !== null", timeout=60_000)
         open_bends = page.evaluate("window.democollect.xr.bends")
         page.evaluate(f"{dev}.hands.right.updatePinchValue(1)")
         page.wait_for_timeout(600)
+        bends = "window.democollect.xr.bends"
+        page.wait_for_function(f"{bends} !== null && {bends}[0] + {bends}[1] > {open_bends[0] + open_bends[1] + 0.1}",
+                               timeout=60_000)
+        _frames(page)
         pinched = page.evaluate("window.democollect.xr.bends")
+        # the station has taken the frames sent since (in order: the pinched ones too) before it is labelled
+        goals = s.manager.station.stats.goals_received
+        _until(page, lambda: s.manager.station.stats.goals_received >= goals + 3, "the pinch heard")
         s.manager.submit("failure")
         s.thread.join(60)
     assert open_bends is not None and pinched is not None
@@ -320,14 +360,14 @@ def test_an_emulated_passthrough_session_enters_ar_without_a_background(tmp_path
         page.wait_for_function("window.democollect && window.democollect.ready", timeout=60_000)
         assert page.is_visible("#enter-ar")  # offered where the device has immersive-ar
         page.click("#enter-ar")
-        page.wait_for_function("window.democollect.state.immersive === 'immersive-ar'", timeout=30_000)
+        page.wait_for_function("window.democollect.state.immersive === 'immersive-ar'", timeout=60_000)
         shown = page.evaluate("""() => ({background: window.democollect.world.scene.background,
             root: window.democollect.world.root.position.toArray()})""")
         assert shown["background"] is None  # the room shows through
         assert shown["root"] == [0, 0.8, -0.3]  # the robot base placed in front of the operator
-        page.wait_for_function("window.democollect.state.update !== null", timeout=30_000)
+        page.wait_for_function("window.democollect.state.update !== null", timeout=60_000)
         page.evaluate("window.democollect.xrDevice.activeSession.end()")
-        page.wait_for_function("window.democollect.state.immersive === null", timeout=10_000)
+        page.wait_for_function("window.democollect.state.immersive === null", timeout=60_000)
         # back on the desktop: the view and its background again
         assert page.evaluate("[window.democollect.world.scene.background !== null, "
                              "window.democollect.world.root.position.toArray()]") == [True, [0, 0, 0]]

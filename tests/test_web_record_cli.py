@@ -72,10 +72,15 @@ def test_record_with_the_web_headset_then_export_and_replay(tmp_path: Path, monk
                     break
                 except Exception:  # noqa: BLE001 - a Playwright timeout: not started yet, press again
                     continue
+            # forward (world +x = three -z): held for its time and on until the goal is 5 cm on (each of a
+            # loaded machine's few frames moves it at most 0.1 s worth), then the arm catches up with it
+            z = page.evaluate("window.democollect.world.goal.position.z")
             page.keyboard.down("ArrowUp")
             page.wait_for_timeout(1200)
+            page.wait_for_function(f"window.democollect.world.goal.position.z < {z - 0.05}", timeout=60_000)
             page.keyboard.up("ArrowUp")
-            page.wait_for_timeout(1500)
+            page.wait_for_function("window.democollect.world.hand.position.distanceTo(window.democollect.world.goal.position)"
+                                   " < 0.01", timeout=60_000)
             page.keyboard.press("n")  # failure: labels and ends it (the blocks are not stacked)
             stdout, _ = station.communicate(timeout=90)
     finally:

@@ -85,7 +85,7 @@ def test_a_connection_without_the_pairing_code_is_refused_and_counted(link) -> N
     port = link.address[1]
     for path in ("/link", "/link?token=WRONG1", "/link?token="):
         with pytest.raises(InvalidStatus) as e:
-            connect(f"wss://127.0.0.1:{port}{path}", ssl=_client_tls(), open_timeout=5)
+            connect(f"wss://127.0.0.1:{port}{path}", ssl=_client_tls(), open_timeout=60)
         assert e.value.response.status_code == 403
     assert link.web.refused == 3 and link.web.connections == 0
     assert sum("without the pairing code" in n for n in link.notices) == 3
@@ -93,7 +93,7 @@ def test_a_connection_without_the_pairing_code_is_refused_and_counted(link) -> N
     with connect(f"wss://127.0.0.1:{port}/link?token={CODE.lower()}", ssl=_client_tls()) as ws:  # the code is case-blind
         for d in encode_datagrams(_frame(1)):
             ws.send(d)
-        assert link.wait_readable(5.0)
+        assert link.wait_readable(60.0)
         assert len(link.poll()) == 1
     assert link.web.refused == 3 and link.web.connections == 1
 
@@ -107,7 +107,7 @@ def test_v1_datagrams_cross_both_ways_fragmented_and_bad_ones_are_counted(link) 
             for d in encode_datagrams(_frame(seq, 0.5 + 0.01 * seq)):
                 ws.send(d)
         frames: list[HeadsetFrame] = []
-        deadline = time.monotonic() + 5
+        deadline = time.monotonic() + 60  # a hang guard: it stops once both came
         while len(frames) < 2 and time.monotonic() < deadline:
             link.wait_readable(0.1)
             frames += link.poll()
@@ -120,7 +120,7 @@ def test_v1_datagrams_cross_both_ways_fragmented_and_bad_ones_are_counted(link) 
         receiver = Receiver(TYPE_STATION_UPDATE, LinkStats())
         got = None
         while got is None:
-            got = receiver.feed(ws.recv(timeout=5), time.monotonic())
+            got = receiver.feed(ws.recv(timeout=60), time.monotonic())
         assert [o.key for o in got.objects] == [o.key for o in update.objects]
         assert np.allclose(got.objects[-1].pose.position, update.objects[-1].pose.position, atol=1e-6)
         assert len(got.creates) == 60
@@ -131,8 +131,8 @@ def test_a_browser_that_stops_reading_never_blocks_the_station(link) -> None:
     with connect(f"wss://127.0.0.1:{port}/link?token={CODE}", ssl=_client_tls()) as ws:
         for d in encode_datagrams(_frame(1)):
             ws.send(d)
-        link.wait_readable(5.0)
-        link.poll()
+        assert link.wait_readable(60.0)
+        assert link.poll()  # the browser is the link's peer
         update = _big_update(200)
         # the client reads nothing: the TCP buffers fill, then the server's backlog; sends are
         # refused (counted), never waited on

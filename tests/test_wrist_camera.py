@@ -204,7 +204,7 @@ def test_a_hardware_wrist_camera_is_placed_with_the_sampled_hand(six_axis, wrist
         assert isinstance(rig.tracker, EePoseSampler)
         rig.backend.arm.pose = ee  # the hand stands where the video was taken
         seen = {}
-        deadline = time.monotonic() + 6.0
+        deadline = time.monotonic() + 60.0  # a hang guard: it stops once every block was seen
         while time.monotonic() < deadline and set(seen) != set(truth):
             for s in rig.tracker.update(time.monotonic()):  # as the loop does each control tick
                 seen[s.key] = s.pose.position
@@ -221,7 +221,7 @@ def test_a_hardware_wrist_frame_without_the_hand_pose_is_not_searched(six_axis, 
     recipe = _hardware_recipe(video)
     vision = HardwareVision(recipe, [], recipe.cameras, links=PoseHistory())  # nothing sampled
     try:
-        deadline = time.monotonic() + 3.0
+        deadline = time.monotonic() + 60.0  # a hang guard: it stops at the third frame
         while time.monotonic() < deadline and vision.stats["wrist"].counts.unplaced < 3:
             time.sleep(0.05)
         assert vision.poll() == [] and vision.stats["wrist"].counts.unplaced >= 3

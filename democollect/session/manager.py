@@ -19,6 +19,10 @@ from __future__ import annotations
 from enum import StrEnum
 
 import queue
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -145,6 +149,7 @@ class EpisodeManager:
         self._started = 0.0
         self._label: str | None = None
         self._awaiting_label = False
+        self._ctrl_c = False  # Ctrl-C was pressed (see _ctrl_c_noted)
 
     # --- controls ------------------------------------------------------------------------
 
@@ -208,7 +213,17 @@ class EpisodeManager:
     # --- the session ---------------------------------------------------------------------
 
     def run(self) -> SessionSummary:
-        """Record until the planned episodes are done, quit, or a recording failure."""
+        """Record until the planned episodes are done, quit, Ctrl-C, or a recording failure."""
+        with _ctrl_c_noted(self._note_ctrl_c):
+            self._run()
+        if self._ctrl_c:  # (also when pressed while the last episode was being finished)
+            self.summary.quit = self.summary.interrupted = True
+        return self.summary
+
+    def _note_ctrl_c(self) -> None:
+        self._ctrl_c = True
+
+    def _run(self) -> None:
         if self.config.record:
             self.task_dir.mkdir(parents=True, exist_ok=True)
         self._reset_scene(first=True)
@@ -224,7 +239,7 @@ class EpisodeManager:
                     self._start()
         except RecordingFailed as err:
             self.summary.error = str(err)
-        except KeyboardInterrupt:  # Ctrl-C: quit, keeping what was recorded
+        except KeyboardInterrupt:  # a second Ctrl-C (or one outside _ctrl_c_noted): quit, keeping what was recorded
             self.summary.quit = True
             self.summary.interrupted = True
         finally:
@@ -234,13 +249,14 @@ class EpisodeManager:
             self.state = EpisodeState.DONE
             self._publish_status()
             self.station.step()  # let the headset see DONE
-        return self.summary
 
     def _step(self, deadline: float | None = None) -> None:
         self.station.step(deadline)
         self.control_rate.note(self.station.stats.robot_time_s, self.clock.now())
 
     def _done(self) -> bool:
+        if self._ctrl_c:  # Ctrl-C: quit, keeping what was recorded
+            self.summary.quit = self.summary.interrupted = True
         if self.summary.quit or self.should_stop():
             return True
         n = self.config.episodes
@@ -376,7 +392,7 @@ class EpisodeManager:
         st.rig.reset(self._seed())
         st.reset_robot_reference()
         end = self.clock.now() + (0.0 if first else self.reset_time_s)
-        while self.clock.now() < end and not self.should_stop():
+        while self.clock.now() < end and not self.should_stop() and not self._ctrl_c:
             self._step(end)
             self._publish_status()
         st.accept_goals(True)
@@ -432,3 +448,34 @@ def _security(transport: object, with_code: bool = True) -> str | None:
         return None
     text = status()
     return text if with_code else text.split(" (code ")[0]
+
+
+@contextmanager
+def _ctrl_c_noted(note: Callable[[], None]) -> Iterator[None]:
+    """While the session runs, Ctrl-C only notes the press; the loop ends at its next iteration.
+
+    A KeyboardInterrupt raised wherever the signal happens to land can leave the session
+    unable to finish: CPython looks for signals right after a C call returns, so one landing
+    just after a threading.Condition took its lock (queue.Queue.put in Recorder.log, several
+    times a tick) leaves that lock held, and the episode's finish then waits for it forever
+    (the command never exits). Others would cut the camera pipe or the recorder mid-message.
+    A second Ctrl-C raises at once, as before (the operator insists). Only Python's own
+    handler in the main thread is replaced: signals reach no other thread, and a SIGINT
+    ignored or handled by the caller stays so."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGINT) is not signal.default_int_handler:
+        yield
+        return
+    pressed = []
+
+    def on_sigint(signum: int, frame: object) -> None:
+        if pressed:
+            raise KeyboardInterrupt
+        pressed.append(True)
+        note()
+
+    signal.signal(signal.SIGINT, on_sigint)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, signal.default_int_handler)

@@ -223,6 +223,7 @@ def run_teleop(
         "successes": successes,
         "success_rate": successes / len(kept) if kept else 0.0,
         "results": [{"episode": e.index, "label": e.label, "duration_s": round(e.duration_s, 2), "reason": e.reason} for e in kept],
+        "interrupted": summary.interrupted,
         **{k: v for k, v in loop.items()},
     }
 
