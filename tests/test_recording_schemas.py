@@ -37,7 +37,8 @@ ALWAYS = [
 
 
 def invalid_messages(path: Path) -> tuple[list[str], Counter, dict[str, list[dict]]]:
-    """Validate every message of an MCAP file against its channel's embedded Schema record.
+    """Validate every message of an MCAP file against its channel's embedded Schema record; a packed
+    /objects/state in CBOR (no schema record: self-describing) against its topic's schema, as JSON.
 
     Returns (one line per invalid message: topic, index on the topic, the error),
     messages per topic, and the decoded messages of /safety/decision.
@@ -51,6 +52,16 @@ def invalid_messages(path: Path) -> tuple[list[str], Counter, dict[str, list[dic
             topic = channel.topic
             index = counts[topic]
             counts[topic] += 1
+            if channel.message_encoding == ch.PACKED_ENCODING and schema is None:
+                packed = ch.decode_record(channel.message_encoding, message.data)
+                if topic != ch.OBJECT_STATES or not isinstance(packed.get("packed"), bytes):
+                    problems.append(f"{topic}[{index}]: CBOR that is not a packed {ch.OBJECT_STATES}")
+                    continue
+                try:
+                    ch.validate_message(topic, packed)  # as JSON: the same contract, `packed` in base64
+                except ValueError as e:
+                    problems.append(f"{topic}[{index}]: {e}")
+                continue
             if schema is None or schema.encoding != "jsonschema" or channel.message_encoding != "json":
                 problems.append(f"{topic}[{index}]: no embedded JSON Schema / not JSON")
                 continue

@@ -6,6 +6,13 @@ and scalars, `geometry.Pose` and other dataclasses (serialised field by field, s
 `Pose` becomes {"position": [...], "orientation": [...]}), bytes, which become base64
 text as Foxglove's JSON encoding of `bytes` fields expects, and objects with a `to_message()`,
 which is called then (a message built off the loop thread, in the recorder's writer).
+
+One exception, in files only: the packed /objects/state of a scene tracked as one array
+(thousands of objects, streams.pack_object_rows) is CBOR, the MCAP registry's binary
+JSON, on a channel of its own (message encoding "cbor", no schema): the same {keys, packed}
+map with `packed` as raw bytes, where JSON needs base64 (a third more bytes to write and
+compress, about 1 ms a tick of interpreter-bound work at 10,000 objects). `encode_record`
+gives each message's encoding and bytes; `decode_record` reads either.
 """
 
 from __future__ import annotations
@@ -16,6 +23,7 @@ import re
 from functools import lru_cache
 from typing import Any
 
+import cbor2
 import numpy as np
 import orjson
 
@@ -25,6 +33,7 @@ from democollect.resources import schemas_dir
 SCHEMA_DIR = schemas_dir() / "mcap"
 
 MESSAGE_ENCODING = "json"
+PACKED_ENCODING = "cbor"  # the packed /objects/state in files (see the module docstring)
 SCHEMA_ENCODING = "jsonschema"
 PROFILE = ""  # no ROS profile: plain JSON messages
 
@@ -160,31 +169,85 @@ def encode_message(message: Any) -> bytes:
     Raises TypeError for a value that has no JSON form. NaN and infinities become null.
     A packed /objects/state ({"keys": list, "packed": bytes}) takes `_encode_packed_states`.
     """
-    if type(message) is dict and len(message) == 2 and type(message.get("packed")) is bytes:
-        keys = message.get("keys")
-        if type(keys) is list:
-            return _encode_packed_states(keys, message["packed"])
+    keys = _packed_keys(message)
+    if keys is not None:
+        return _encode_packed_states(keys, message["packed"])
     return orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
-# The JSON of the last key list seen, and that list (kept so its id stays its own): the
-# scene's key list is a new list whenever an object comes or goes (streams.pack_object_rows),
-# so 10,000 keys are encoded once per change, not at every tick.
-_packed_keys_cache: tuple[list[str], bytes] | None = None
+def encode_record(message: Any) -> tuple[str, bytes]:
+    """(message encoding, bytes) of a message as a recording keeps it: CBOR for a packed
+    /objects/state, JSON (`encode_message`) for everything else."""
+    keys = _packed_keys(message)
+    if keys is not None:
+        return PACKED_ENCODING, _cbor_packed_states(keys, message["packed"])
+    return MESSAGE_ENCODING, orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
+
+
+def decode_record(encoding: str, data: bytes) -> Any:
+    """The message of a recorded MCAP message in `encoding` ("json" or "cbor"); ValueError for others."""
+    if encoding == MESSAGE_ENCODING:
+        return orjson.loads(data)
+    if encoding == PACKED_ENCODING:
+        return cbor2.loads(data)
+    raise ValueError(f"message encoding {encoding!r} is not democollect's (json, or cbor for packed states)")
+
+
+def _packed_keys(message: Any) -> list[str] | None:
+    """The key list of a packed /objects/state ({"keys": list, "packed": bytes}), else None."""
+    if type(message) is dict and len(message) == 2 and type(message.get("packed")) is bytes:
+        keys = message.get("keys")
+        if type(keys) is list:
+            return keys
+    return None
+
+
+class _KeysOnce:
+    """The encoding of the last key list seen, kept with that list (so its id stays its own):
+    the scene's key list is a new list whenever an object comes or goes (streams.pack_object_rows),
+    so 10,000 keys are encoded once per change, not at every tick."""
+
+    def __init__(self, encode: Any) -> None:
+        self._encode = encode
+        self._last: tuple[list[str], bytes] | None = None
+
+    def __call__(self, keys: list[str]) -> bytes:
+        last = self._last
+        if last is None or last[0] is not keys:
+            last = self._last = (keys, self._encode(keys))
+        return last[1]
+
+
+_keys_json = _KeysOnce(orjson.dumps)
+_keys_cbor = _KeysOnce(cbor2.dumps)
+
+
+def _cbor_packed_states(keys: list[str], packed: bytes) -> bytes:
+    """The CBOR of a packed /objects/state, as `cbor2.dumps` gives it (a map of "keys", an array
+    of text, and "packed", a byte string): the keys' CBOR reused while the key list is the same
+    list object, the rows copied once."""
+    return b"".join((b"\xa2\x64keys", _keys_cbor(keys), b"\x66packed", _cbor_bytes_head(len(packed)), packed))
+
+
+def _cbor_bytes_head(n: int) -> bytes:
+    """The head of a CBOR byte string of `n` bytes (major type 2, the shortest length form)."""
+    if n < 24:
+        return bytes((0x40 | n,))
+    for info, size in ((24, 1), (25, 2), (26, 4), (27, 8)):
+        if n < 1 << (8 * size):
+            return bytes((0x40 | info,)) + n.to_bytes(size, "big")
+    raise ValueError(f"{n} bytes do not fit a CBOR byte string")
 
 
 def _encode_packed_states(keys: list[str], packed: bytes) -> bytes:
     """The JSON of a packed /objects/state, as `orjson.dumps` gives it: the keys' JSON reused while
     the key list is the same list object, the rows one base64 call; no Python work per object."""
-    global _packed_keys_cache
-    cached = _packed_keys_cache
-    if cached is None or cached[0] is not keys:
-        cached = _packed_keys_cache = (keys, orjson.dumps(keys))
+    keys_json = _keys_json(keys)
     view = memoryview(packed)
     # base64 in pieces (a multiple of 3 bytes each, so the pieces join into the whole's base64): each
     # call is short, and the loop thread waiting for the interpreter lock gets it between them
     pieces = [binascii.b2a_base64(view[i:i + _B64_PIECE], newline=False) for i in range(0, len(view), _B64_PIECE)]
-    return b"".join((b'{"keys":', cached[1], b',"packed":"', *pieces, b'"}'))
+    return b"".join((b'{"keys":', keys_json, b',"packed":"', *pieces, b'"}'))
 
 
 _B64_PIECE = 3 * 16_384  # bytes of rows per base64 call (about 0.05 ms)
@@ -225,11 +288,15 @@ def validate_message(topic: str, message: Any) -> None:
 
 def object_state_entries(message: Any) -> list[dict[str, Any]]:
     """The entries of an /objects/state message, either form, as the list form has them
-    ({key, pose, velocity, angular_velocity, visible}); KeyError / TypeError / ValueError if malformed."""
+    ({key, pose, velocity, angular_velocity, visible}); KeyError / TypeError / ValueError if malformed.
+    `packed` is bytes as a file's CBOR has it, or base64 text as JSON has it (the live view)."""
     if "packed" not in message:
         return list(message["objects"])
     keys = message["keys"]
-    rows = np.frombuffer(base64.b64decode(message["packed"], validate=True), dtype="<f4").astype(float)
+    packed = message["packed"]
+    if not isinstance(packed, bytes):
+        packed = base64.b64decode(packed, validate=True)
+    rows = np.frombuffer(packed, dtype="<f4").astype(float)
     rows = rows.reshape(len(keys), ROW_FLOATS).tolist()
     return [{"key": k, "pose": {"position": r[0:3], "orientation": r[3:7]}, "velocity": r[7:10],
              "angular_velocity": r[10:13], "visible": True} for k, r in zip(keys, rows)]

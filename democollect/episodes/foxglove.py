@@ -17,6 +17,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
+import orjson
 
 from democollect.geometry import Pose
 
@@ -269,16 +270,40 @@ def image_data(message: Mapping[str, Any]) -> bytes:
 # --- a scene tracked as one array (vision.object_table.ObjectTable): no per-object numpy ---
 
 
-def table_transforms(t_ns: int, keys: Sequence[str], rows: np.ndarray,
-                     world_frame: str = WORLD_FRAME) -> list[dict[str, Any]]:
-    """foxglove.FrameTransform world -> object/<key> of each key, from its row (position 3,
-    quaternion 4, ...): what `frame_transform` gives for each, built from one `tolist()`."""
-    ts = time_msg(t_ns)
-    return [
-        {"timestamp": ts, "parent_frame_id": world_frame, "child_frame_id": object_frame(k),
-         "translation": {"x": r[0], "y": r[1], "z": r[2]}, "rotation": {"x": r[3], "y": r[4], "z": r[5], "w": r[6]}}
-        for k, r in zip(keys, np.asarray(rows, dtype=float)[:, 0:7].tolist())
-    ]
+class _TransformsJson:
+    """The transforms of a table's objects as JSON, for up to a few hundred objects in a few C calls: the numbers
+    printed by one `orjson.dumps` of the rows, spliced into a byte template made once per key list
+    (`%b` where each number goes). No dict per object: this runs in the recorder's writer thread,
+    which holds the interpreter lock the loop thread needs (docs/recording.md)."""
+
+    def __init__(self) -> None:
+        self._made: tuple[list[str], str, bytes] = ([], "", b"")  # (keys, world frame, template): one tuple, for threads
+
+    def __call__(self, t_ns: int, keys: Sequence[str], rows: np.ndarray, world_frame: str = WORLD_FRAME) -> bytes:
+        """The JSON array of the foxglove.FrameTransforms world -> object/<key> of each key, from its row
+        (position 3, quaternion 4, ...): what `frame_transform` gives for each, fields in another order."""
+        if not len(keys):
+            return b"[]"
+        made = self._made
+        if made[1] != world_frame or made[0] != keys:
+            made = self._made = (list(keys), world_frame, self._template(keys, world_frame))
+        ts = orjson.dumps(time_msg(t_ns))
+        numbers = orjson.dumps(np.ascontiguousarray(rows[:, 0:7], dtype=float), option=orjson.OPT_SERIALIZE_NUMPY)
+        args = [x for row in numbers[2:-2].split(b"],[") for x in (ts, *row.split(b","))]
+        return made[2] % tuple(args)
+
+    @staticmethod
+    def _template(keys: Sequence[str], world_frame: str) -> bytes:
+        parent = orjson.dumps(world_frame).replace(b"%", b"%%")
+        one = []
+        for k in keys:
+            child = orjson.dumps(object_frame(k)).replace(b"%", b"%%")
+            one.append(b'{"timestamp":%b,"parent_frame_id":' + parent + b',"child_frame_id":' + child +
+                       b',"translation":{"x":%b,"y":%b,"z":%b},"rotation":{"x":%b,"y":%b,"z":%b,"w":%b}}')
+        return b"[" + b",".join(one) + b"]"
+
+
+_transforms_json = _TransformsJson()
 
 
 class TableFrameTransforms:
@@ -293,11 +318,15 @@ class TableFrameTransforms:
         self.t_ns, self.ee_pose, self.keys, self.rows, self.cameras = t_ns, ee_pose, keys, rows, cameras or {}
 
     def to_message(self) -> dict[str, Any]:
-        """The message, as `frame_transforms` gives it: ee, then the objects, then the cameras."""
-        tf = frame_transforms(self.t_ns, self.ee_pose, (), self.cameras)
+        """The message, as `frame_transforms` gives it (ee, then the objects, then the cameras), with
+        the objects' transforms as pre-encoded JSON (an orjson.Fragment: only orjson encodes it)."""
+        others = frame_transforms(self.t_ns, self.ee_pose, (), self.cameras)["transforms"]
         at = 0 if self.ee_pose is None else 1
-        tf["transforms"][at:at] = table_transforms(self.t_ns, self.keys, self.rows)
-        return tf
+        parts = [orjson.dumps(t, option=orjson.OPT_SERIALIZE_NUMPY) for t in others]
+        objects = _transforms_json(self.t_ns, self.keys, self.rows)
+        if objects != b"[]":
+            parts[at:at] = [objects[1:-1]]
+        return {"transforms": orjson.Fragment(b"[" + b",".join(parts) + b"]")}
 
 
 class TableCubes:

@@ -95,10 +95,10 @@ def _read_complete(path: Path) -> tuple[dict[str, list[int]], dict[str, str], li
             for ch in summary.channels.values():
                 times.setdefault(ch.topic, [])
                 sch = summary.schemas.get(ch.schema_id)
-                schemas[ch.topic] = sch.name if sch else ""
+                schemas[ch.topic] = sch.name if sch else ch.message_encoding  # no schema: "cbor" (packed states)
         for schema, channel, message in reader.iter_messages(log_time_order=False):
             times.setdefault(channel.topic, []).append(message.log_time)
-            schemas.setdefault(channel.topic, schema.name if schema else "")
+            schemas.setdefault(channel.topic, schema.name if schema else channel.message_encoding)
         records = [(m.name, dict(m.metadata)) for m in reader.iter_metadata()]
     return times, schemas, records
 
@@ -116,7 +116,7 @@ def _read_unfinished(path: Path) -> tuple[dict[str, list[int]], dict[str, str], 
         elif isinstance(r, Channel):
             topic_of[r.id] = r.topic
             times.setdefault(r.topic, [])
-            schemas[r.topic] = schema_names.get(r.schema_id, "")
+            schemas[r.topic] = schema_names.get(r.schema_id) or r.message_encoding
         elif isinstance(r, Message):
             times[topic_of[r.channel_id]].append(r.log_time)
         elif isinstance(r, Metadata):

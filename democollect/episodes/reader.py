@@ -15,7 +15,13 @@ from typing import Any, NamedTuple
 
 from mcap.reader import make_reader
 
-from democollect.episodes.channels import EPISODE_METADATA, MESSAGE_ENCODING, RECOVERY_METADATA, decode_message
+from democollect.episodes.channels import (
+    EPISODE_METADATA,
+    MESSAGE_ENCODING,
+    PACKED_ENCODING,
+    RECOVERY_METADATA,
+    decode_record,
+)
 from democollect.errors import DemocollectError
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
@@ -122,11 +128,12 @@ def _iter_messages(path: Path, wanted: list[str] | None, log_time_order: bool = 
     with open(path, "rb") as f:
         try:
             for _schema, channel, msg in make_reader(f).iter_messages(topics=wanted, log_time_order=log_time_order):
-                if channel.message_encoding != MESSAGE_ENCODING:
+                if channel.message_encoding not in (MESSAGE_ENCODING, PACKED_ENCODING):
                     raise NotRecordingError(
                         f"{path}: channel {channel.topic} is {channel.message_encoding!r}, not democollect's JSON"
                     )
-                yield RecordedMessage(channel.topic, msg.log_time, msg.publish_time, decode_message(msg.data))
+                message = decode_record(channel.message_encoding, msg.data)
+                yield RecordedMessage(channel.topic, msg.log_time, msg.publish_time, message)
         except NotRecordingError:
             raise
         except Exception as e:  # noqa: BLE001 - McapError, zstd/lz4 and struct errors of a damaged file

@@ -16,9 +16,9 @@ The caller polls `failed` (cheap) and ends the episode / holds the robot.
 
 The writer thread shares the interpreter lock with the station's loop. Python hands the lock
 to a waiting thread only every "switch interval" (5 ms by default), so a busy writer (a
-10,000-object scene is 0.75 MB of base64 JSON a tick) made the loop wait up to 5 ms after
-each of its system calls (select, sendto, recvfrom): at 10,000 objects it fell from 90 to
-under 60 ticks a second. While any Recorder is open the switch interval is at most
+10,000-object scene was 0.75 MB of base64 JSON a tick; its packed /objects/state is now CBOR)
+made the loop wait up to 5 ms after each of its system calls (select, sendto, recvfrom): at
+10,000 objects it fell from 90 to under 60 ticks a second. While any Recorder is open the switch interval is at most
 `SWITCH_INTERVAL_S` (docs/recording.md has the figures), and it is restored when the last
 one closes.
 """
@@ -46,7 +46,7 @@ from democollect.episodes.channels import (
     MESSAGE_ENCODING,
     PROFILE,
     SCHEMA_ENCODING,
-    encode_message,
+    encode_record,
     schema_bytes,
     schema_name,
     schema_names,
@@ -167,7 +167,7 @@ class Recorder:
         self.invalid = 0
         self._first_invalid: str | None = None
         self._schema_ids: dict[str, int] = {}
-        self._channel_ids: dict[str, int] = {}
+        self._channel_ids: dict[tuple[str, str], int] = {}  # (topic, message encoding) -> channel
         self._sequence: Counter[str] = Counter()
         self._topic_counts: Counter[str] = Counter()
         self._first_t: int | None = None
@@ -332,15 +332,15 @@ class Recorder:
             pub_t = log_t if publish_time_ns is None else operator.index(publish_time_ns)
             if not (0 <= log_t <= _MAX_TIME_NS and 0 <= pub_t <= _MAX_TIME_NS):
                 raise ValueError(f"times must be int64 ns >= 0, got log {log_t}, publish {pub_t}")
-            data = encode_message(message)
+            encoding, data = encode_record(message)
         except (TypeError, ValueError, OverflowError) as e:  # orjson.JSONEncodeError is a TypeError
             self.invalid += 1
             if self._first_invalid is None:
                 self._first_invalid = f"{topic}: {e}"
             return False
-        channel_id = self._channel_ids.get(topic)
+        channel_id = self._channel_ids.get((topic, encoding))
         if channel_id is None:
-            channel_id = self._register(topic)
+            channel_id = self._register(topic, encoding)
         self._writer.add_message(channel_id, log_t, data, pub_t, sequence=self._sequence[topic] & 0xFFFFFFFF)
         self._sequence[topic] += 1
         self.written += 1
@@ -349,14 +349,18 @@ class Recorder:
         self._last_t = log_t if self._last_t is None else max(self._last_t, log_t)
         return True
 
-    def _register(self, topic: str) -> int:
-        name = schema_name(topic)
-        schema_id = self._schema_ids.get(name)
-        if schema_id is None:
-            schema_id = self._writer.register_schema(name, SCHEMA_ENCODING, schema_bytes(name))
-            self._schema_ids[name] = schema_id
-        channel_id = self._writer.register_channel(topic, MESSAGE_ENCODING, schema_id)
-        self._channel_ids[topic] = channel_id
+    def _register(self, topic: str, encoding: str) -> int:
+        # a JSON channel has its topic's JSON Schema; a CBOR one (packed /objects/state) none: the
+        # schema describes the JSON form, and MCAP's schema id 0 says "self-describing"
+        schema_id = 0
+        if encoding == MESSAGE_ENCODING:
+            name = schema_name(topic)
+            schema_id = self._schema_ids.get(name)
+            if schema_id is None:
+                schema_id = self._writer.register_schema(name, SCHEMA_ENCODING, schema_bytes(name))
+                self._schema_ids[name] = schema_id
+        channel_id = self._writer.register_channel(topic, encoding, schema_id)
+        self._channel_ids[(topic, encoding)] = channel_id
         return channel_id
 
     def _flush(self, force_fsync: bool) -> None:
