@@ -172,6 +172,10 @@ def encode_message(message: Any) -> bytes:
     keys = _packed_keys(message)
     if keys is not None:
         return _encode_packed_states(keys, message["packed"])
+    return _json(message)
+
+
+def _json(message: Any) -> bytes:
     return orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
@@ -181,13 +185,13 @@ def encode_record(message: Any) -> tuple[str, bytes]:
     keys = _packed_keys(message)
     if keys is not None:
         return PACKED_ENCODING, _cbor_packed_states(keys, message["packed"])
-    return MESSAGE_ENCODING, orjson.dumps(message, default=_default, option=orjson.OPT_SERIALIZE_NUMPY)
+    return MESSAGE_ENCODING, _json(message)
 
 
 def decode_record(encoding: str, data: bytes) -> Any:
     """The message of a recorded MCAP message in `encoding` ("json" or "cbor"); ValueError for others."""
     if encoding == MESSAGE_ENCODING:
-        return orjson.loads(data)
+        return decode_message(data)
     if encoding == PACKED_ENCODING:
         return cbor2.loads(data)
     raise ValueError(f"message encoding {encoding!r} is not democollect's (json, or cbor for packed states)")

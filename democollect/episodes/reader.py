@@ -130,7 +130,7 @@ def _iter_messages(path: Path, wanted: list[str] | None, log_time_order: bool = 
             for _schema, channel, msg in make_reader(f).iter_messages(topics=wanted, log_time_order=log_time_order):
                 if channel.message_encoding not in (MESSAGE_ENCODING, PACKED_ENCODING):
                     raise NotRecordingError(
-                        f"{path}: channel {channel.topic} is {channel.message_encoding!r}, not democollect's JSON"
+                        f"{path}: channel {channel.topic} is {channel.message_encoding!r}, not democollect's (json, or cbor)"
                     )
                 message = decode_record(channel.message_encoding, msg.data)
                 yield RecordedMessage(channel.topic, msg.log_time, msg.publish_time, message)
