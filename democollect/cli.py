@@ -839,8 +839,18 @@ def bench_overload_cmd(protocol: str, max_objects: int, spawn_rate: float, rate_
             (str(c["objects"]), f"rate {c['rate_hz_mean']:.1f} Hz (1% low {c['rate_hz_p1_low']:.1f}, headset "
                            f"{c['headset_rate_hz_p1_low']:.1f}), refreshed {100 * c['refreshed_share']:.0f}%, "
                            f"{c['bytes_per_s'] * 8 / 1e6:.1f} Mbit/s, pose age p99 {_ms(c['pose_age_ms_p99'])} "
-                           f"(near hand {_ms(c['pose_age_ms_p99_near_hand'])})")
+                           f"(near hand {_ms(c['pose_age_ms_p99_near_hand'])}), {c['control_ticks_per_s']:.1f} control "
+                           f"ticks/s{_recorder_text(c)}")
             for c in result["counts"]])
+
+
+def _recorder_text(count: dict) -> str:
+    """The recording's share of a core at one count of bench overload, and the ticks it could write."""
+    if "recorder_cpu_share" not in count:
+        return ""
+    capacity = count["recorder_capacity_ticks_per_s"]
+    return (f", recorder {100 * count['recorder_cpu_share']:.0f}% of a core"
+            + (f" (could write {capacity:.0f} ticks/s)" if capacity else ""))
 
 
 def _ms(v: float | None) -> str:

@@ -101,6 +101,23 @@ def test_an_update_too_big_for_one_datagram_goes_out_in_parts_and_everyone_comes
     assert packed.objects_left_out == 0 and packed.data == encode_station_update_text(small, 7)
 
 
+def test_the_packer_measures_its_longest_object_line_and_the_link_prices_lines_at_it() -> None:
+    station_wire, headset_wire = memory_pipe()
+    link = StationLink(wire=station_wire, protocol="openvr")
+    default = link.scene_budget().record_bytes
+    text = OpenVRHeadsetEndpoint(station_wire.address, wire=headset_wire)
+    text.send(HeadsetFrame(goal_pose=Pose([0.5, 0, 0.3])))
+    assert len(link.poll()) == 1 and link.endpoint.packer.line_bytes_besides_key is None
+    m = _update(20)
+    assert link.send(m) > 0
+    data, _ = headset_wire.recv()
+    object_lines = [ln for ln in data.decode().split("\n")[1:-1] if not ln.startswith("_")]
+    assert len(object_lines) == 20
+    longest = max(len(ln) - len(ln.split("\t")[0]) for ln in object_lines) + 1  # the newline too
+    assert link.endpoint.packer.line_bytes_besides_key == longest  # the keys here are all as long
+    assert link.scene_budget().record_bytes == longest != default
+
+
 def test_the_station_tells_the_protocol_from_the_first_datagram_on_one_port() -> None:
     station_wire, headset_wire = memory_pipe()
     notices: list[str] = []

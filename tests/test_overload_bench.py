@@ -26,6 +26,7 @@ def test_a_small_overload_run_reaches_its_count_without_an_error(protocol: str) 
     assert last["headset_objects"] == 40  # every block was created on the headset
     assert last["pose_age_ms_p99"] is not None and last["pose_age_ms_p99_near_hand"] is not None
     assert r["goals_applied_ratio"] > 0.9  # goals flow (the figure itself is the benchmark's, not a test's)
+    assert "recording" not in r and "recorder_cpu_share" not in last  # not recorded: no recorder figures
 
 
 def test_the_bandwidth_cap_holds_at_every_count(tmp_path: Path) -> None:
@@ -36,6 +37,9 @@ def test_the_bandwidth_cap_holds_at_every_count(tmp_path: Path) -> None:
     assert r["counts"][-1]["refreshed_share"] < 1.0  # the cap made it spread the scene over updates
     rec = r["recording"]
     assert rec["dropped"] == 0 and rec["objects_state_written"] == rec["control_ticks"] > 0
+    for c in r["counts"]:  # the writer's own CPU time, at each count: its share of a core and what it could write
+        assert 0.0 < c["recorder_cpu_share"] < 1.5 and c["recorder_capacity_ticks_per_s"] > 0
+    assert r["recorder_capacity_ticks_per_s_at_max"] == r["counts"][-1]["recorder_capacity_ticks_per_s"]
     problems, counts, _ = invalid_messages(Path(rec["path"]))
     assert problems == [] and counts[OBJECT_STATES] == rec["control_ticks"]
     episode = read_episode(Path(rec["path"]), topics=[OBJECT_STATES])

@@ -306,3 +306,16 @@ def test_an_open_recorder_shortens_the_switch_interval_until_the_last_one_closes
     assert sys.getswitchinterval() == pytest.approx(SWITCH_INTERVAL_S)  # b is still open
     b.close()
     assert sys.getswitchinterval() == pytest.approx(before)
+
+
+def test_the_writer_threads_cpu_time_is_read_while_it_runs_and_kept_at_close(tmp_path: Path) -> None:
+    rec = Recorder(tmp_path / "cpu.mcap", START)
+    payload = {"topic": "x", "data": list(range(20_000))}  # JSON work the writer thread does
+    for i in range(50):
+        rec.log(ch.LINK_STATS, payload, T0 + i)
+    wait_until(lambda: rec.written == 50)
+    running = rec.writer_cpu_s
+    assert running > 0.0  # the writer's own clock, read from the caller's thread
+    assert running < time.process_time()  # one thread's share of the process's time
+    summary = rec.close()
+    assert summary.writer_cpu_s >= running and rec.writer_cpu_s == summary.writer_cpu_s  # frozen once it ended

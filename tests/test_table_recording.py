@@ -115,7 +115,9 @@ def test_tf_and_scene_of_a_table_match_the_per_object_path_and_validate() -> Non
         assert a["parent_frame_id"] == b["parent_frame_id"] and a["timestamp"] == b["timestamp"]
         assert np.allclose(list(a["translation"].values()), list(b["translation"].values()))
         assert np.allclose(list(a["rotation"].values()), list(b["rotation"].values()))
-    cubes = [e for e in fast.last(ch.SCENE)["entities"] if e["id"].startswith("object/")]
+    scene_fast = ch.decode_message(ch.encode_message(fast.last(ch.SCENE)))  # the cubes' JSON spliced in when encoded
+    assert scene_fast["entities"][-1] == slow.last(ch.SCENE)["entities"][-1]  # the gripper, last
+    cubes = [e for e in scene_fast["entities"] if e["id"].startswith("object/")]
     world = {e["id"]: e for e in slow.last(ch.SCENE)["entities"]}
     assert [e["id"] for e in cubes] == [fox.object_entity_id(k) for k in table.keys[:FOXGLOVE_MAX_OBJECTS]]
     for e in cubes:  # drawn in the object's own frame, which /tf moves
@@ -146,6 +148,6 @@ def test_a_deleted_object_leaves_the_table_scene() -> None:
     tap.tick(1.0, 1_000_000_000, _robot(), table, {})
     smaller = type(table)(table.keys[1:], table.rows[1:])
     tap.tick(2.0, 2_000_000_000, _robot(), smaller, {})
-    scene = sink.last(ch.SCENE)
+    scene = ch.decode_message(ch.encode_message(sink.last(ch.SCENE)))
     assert [d["id"] for d in scene["deletions"]] == [fox.object_entity_id(table.keys[0])]
     assert fox.object_entity_id(table.keys[0]) not in {e["id"] for e in scene["entities"]}

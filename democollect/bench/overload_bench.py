@@ -99,11 +99,13 @@ class _Snapshot:
     records: int
     objects: int
     ticks: int  # control ticks so far
+    writer_cpu_s: float | None  # CPU time of the recording's writer thread so far (None: not recording)
 
     @classmethod
-    def take(cls, station: Any, ticks: int) -> "_Snapshot":
+    def take(cls, station: Any, ticks: int, recorder: Recorder | None = None) -> "_Snapshot":
         totals = station.sync.totals
-        return cls(time.monotonic(), station.transport.stats.bytes_out, totals.records, totals.objects, ticks)
+        return cls(time.monotonic(), station.transport.stats.bytes_out, totals.records, totals.objects, ticks,
+                   recorder.writer_cpu_s if recorder is not None else None)
 
 
 def _milestones(max_objects: int) -> list[int]:
@@ -180,10 +182,10 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
                 settle_end = hold_end - hold_s + SETTLE_S
                 while time.monotonic() < settle_end:
                     station.step(settle_end)
-                first = _Snapshot.take(station, applied.ticks)
+                first = _Snapshot.take(station, applied.ticks, recorder)
                 while time.monotonic() < hold_end:
                     station.step(hold_end)
-                windows.append((target, first, _Snapshot.take(station, applied.ticks)))
+                windows.append((target, first, _Snapshot.take(station, applied.ticks, recorder)))
         except Exception as e:  # noqa: BLE001 - the test counts any failure and reports it
             errors += 1
             error = f"{type(e).__name__}: {e}"
@@ -231,6 +233,7 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
         "pose_age_ms_p99_near_hand_at_max": at_max["pose_age_ms_p99_near_hand"] if at_max else None,
         "pose_age_ms_p99_all_at_max": at_max["pose_age_ms_p99"] if at_max else None,
         "goals_applied_ratio_at_max": at_max["goals_applied_ratio"] if at_max else None,
+        "control_ticks_per_s_at_max": at_max["control_ticks_per_s"] if at_max else None,
         "goals_applied_ratio": len(applied.seqs & set(sent_seqs.tolist())) / goals_sent if goals_sent else 0.0,
         "bytes_per_s_highest": max((c["bytes_per_s"] for c in counts), default=0.0),
         "send_errors": link.send_errors,
@@ -241,6 +244,7 @@ def _bench_overload(protocol: str, max_objects: int, spawn_rate: float, rate_hz:
     }
     if recording is not None:
         out["recording"] = recording
+        out["recorder_capacity_ticks_per_s_at_max"] = at_max.get("recorder_capacity_ticks_per_s") if at_max else None
         errors += int(recording["dropped"] > 0 or recording["failed"])
         out["errors"] = errors
     if bandwidth_bits:
@@ -278,10 +282,16 @@ def _count_figures(target: int, a: _Snapshot, b: _Snapshot, update_times: np.nda
     near = [v for x in window for v in x[4]]
     dt = max(b.t - a.t, 1e-9)
     offered = b.objects - a.objects
+    ticks = b.ticks - a.ticks
+    recorder: dict[str, Any] = {}
+    if a.writer_cpu_s is not None and b.writer_cpu_s is not None:
+        cpu = b.writer_cpu_s - a.writer_cpu_s
+        # the writer's CPU per control tick it wrote: how many ticks a second one core could write
+        recorder = {"recorder_cpu_share": cpu / dt, "recorder_capacity_ticks_per_s": ticks / cpu if cpu > 0 else None}
     return {
         "objects": target,
         "rate_hz_mean": rate_mean,
-        "control_ticks_per_s": (b.ticks - a.ticks) / dt,
+        "control_ticks_per_s": ticks / dt,
         "rate_hz_p1_low": rate_low,
         "headset_rate_hz_mean": h_mean,
         "headset_rate_hz_p1_low": h_low,
@@ -294,4 +304,5 @@ def _count_figures(target: int, a: _Snapshot, b: _Snapshot, update_times: np.nda
         "pose_age_ms_p99": float(np.percentile([x[3] for x in window], 99)) if window else None,
         "pose_age_ms_p99_near_hand": float(np.percentile(near, 99)) if near else None,
         "goals_applied_ratio": sum(1 for s in sent.tolist() if s in applied) / sent.size if sent.size else 0.0,
+        **recorder,
     }

@@ -158,7 +158,7 @@ def _default(obj: Any) -> Any:
     if isinstance(obj, (set, frozenset)):
         return sorted(obj)
     to_message = getattr(obj, "to_message", None)
-    if callable(to_message):  # a message built when encoded (foxglove.TableFrameTransforms)
+    if callable(to_message):  # a message built when encoded (foxglove.TableFrameTransforms, TableSceneUpdate)
         return to_message()
     raise TypeError(f"cannot encode {type(obj).__name__} as JSON")
 

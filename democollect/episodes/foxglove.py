@@ -272,8 +272,8 @@ def image_data(message: Mapping[str, Any]) -> bytes:
 
 class _TransformsJson:
     """The transforms of a table's objects as JSON, for up to a few hundred objects in a few C calls: the numbers
-    printed by one `orjson.dumps` of the rows, spliced into a byte template made once per key list
-    (`%b` where each number goes). No dict per object: this runs in the recorder's writer thread,
+    printed by one `orjson.dumps` of the rows, split once and spliced into a byte template made once per
+    key list (`%b` where each number goes). No dict per object: this runs in the recorder's writer thread,
     which holds the interpreter lock the loop thread needs (docs/recording.md)."""
 
     def __init__(self) -> None:
@@ -288,8 +288,11 @@ class _TransformsJson:
         if made[1] != world_frame or made[0] != keys:
             made = self._made = (list(keys), world_frame, self._template(keys, world_frame))
         ts = orjson.dumps(time_msg(t_ns))
-        numbers = orjson.dumps(np.ascontiguousarray(rows[:, 0:7], dtype=float), option=orjson.OPT_SERIALIZE_NUMPY)
-        args = [x for row in numbers[2:-2].split(b"],[") for x in (ts, *row.split(b","))]
+        numbers = orjson.dumps(np.ascontiguousarray(rows[:, 0:7], dtype=float).ravel(), option=orjson.OPT_SERIALIZE_NUMPY)
+        pieces = numbers[1:-1].split(b",")  # 7 a row; then interleaved with the timestamp, 8 a row
+        args = [ts] * (8 * len(keys))
+        for j in range(7):
+            args[j + 1::8] = pieces[j::7]
         return made[2] % tuple(args)
 
     @staticmethod
@@ -331,30 +334,52 @@ class TableFrameTransforms:
 
 class TableCubes:
     """The cube entities of a table's objects, each drawn in its object's frame (`object/<key>`,
-    locked to it, so /tf moves it) - an entity that never changes, built once per key and reused,
-    so a message of 500 objects costs 500 look-ups. The identity pose keeps the cube where
-    `cube_entity` in the world frame would put it."""
+    locked to it, so /tf moves it) - an entity that never changes, so its JSON is made once per key
+    and a message of 500 objects costs 500 look-ups and a join. The identity pose keeps the cube
+    where `cube_entity` in the world frame would put it."""
 
     def __init__(self) -> None:
-        self._entities: dict[str, dict[str, Any]] = {}
+        self._encoded: dict[str, bytes] = {}
 
-    def entities(self, t_ns: int, keys: Sequence[str], described: Mapping[str, Any]) -> list[dict[str, Any]]:
-        """A cube entity for each key in `described` (key -> a descriptor with `size`, `color`, `name`,
-        such as link.messages.ObjectDescriptor); `t_ns` stamps the entities built now."""
+    def encoded(self, t_ns: int, keys: Sequence[str], described: Mapping[str, Any]) -> bytes:
+        """The JSON of a cube entity for each key in `described` (key -> a descriptor with `size`,
+        `color`, `name`, such as link.messages.ObjectDescriptor), comma-separated (the inside of a
+        JSON array); `t_ns` stamps the entities first seen now."""
         out = []
-        cache = self._entities
+        cache = self._encoded
         for k in keys:
             entity = cache.get(k)
             if entity is None:
                 d = described.get(k)
                 if d is None:
                     continue
-                entity = cache[k] = cube_entity(t_ns, k, _IDENTITY_POSE, d.size, d.color, d.name or None,
-                                                object_frame(k), frame_locked=True)
+                entity = cache[k] = orjson.dumps(cube_entity(t_ns, k, _IDENTITY_POSE, d.size, d.color, d.name or None,
+                                                             object_frame(k), frame_locked=True))
             out.append(entity)
-        return out
+        return b",".join(out)
 
     def forget(self, keys: Iterable[str]) -> None:
         """Drop the entities of keys that left the scene."""
         for k in keys:
-            self._entities.pop(k, None)
+            self._encoded.pop(k, None)
+
+
+class TableSceneUpdate:
+    """The foxglove.SceneUpdate of a table's objects: their cube entities as ready JSON
+    (`TableCubes.encoded`), the deletions and the gripper, as `scene_update_of` gives them. The
+    gripper's entity is made when the message is encoded (`to_message`, in the recorder's writer
+    thread); the cubes' bytes are only spliced in (an orjson.Fragment: only orjson encodes it)."""
+
+    __slots__ = ("t_ns", "cubes_json", "deleted_keys", "gripper_width")
+
+    def __init__(self, t_ns: int, cubes_json: bytes, deleted_keys: Sequence[str] = (),
+                 gripper_width: float | None = None) -> None:
+        self.t_ns, self.cubes_json, self.deleted_keys, self.gripper_width = t_ns, cubes_json, deleted_keys, gripper_width
+
+    def to_message(self) -> dict[str, Any]:
+        """The message: the cubes, then the gripper (if any); deletions of `deleted_keys`."""
+        message = scene_update_of(self.t_ns, [], self.deleted_keys, self.gripper_width)
+        parts = [self.cubes_json] if self.cubes_json else []
+        parts += [orjson.dumps(e) for e in message["entities"]]
+        message["entities"] = orjson.Fragment(b"[" + b",".join(parts) + b"]")
+        return message

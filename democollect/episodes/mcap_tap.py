@@ -145,8 +145,8 @@ class McapTap:
         # built in the writer thread, from a copy of the rows (a few kB)
         self.sink.log(ch.TF, fox.TableFrameTransforms(t_ns, robot.ee_pose, keys, rows[:, 0:7].copy(), cams), t_ns)
         self._table_cubes.forget(self._scene_deletes)
-        entities = self._table_cubes.entities(t_ns, keys, self._descriptors)
-        self.sink.log(ch.SCENE, fox.scene_update_of(t_ns, entities, self._scene_deletes, robot.gripper_width), t_ns)
+        cubes = self._table_cubes.encoded(t_ns, keys, self._descriptors)
+        self.sink.log(ch.SCENE, fox.TableSceneUpdate(t_ns, cubes, self._scene_deletes, robot.gripper_width), t_ns)
         self._scene_deletes = []
 
     def _capture_cameras(self, now: float, t_ns: int) -> None:

@@ -76,6 +76,7 @@ class RecordingSummary:
     first_log_time_ns: int | None = None
     last_log_time_ns: int | None = None
     first_invalid: str | None = None  # the first encoding problem, if any
+    writer_cpu_s: float = 0.0  # CPU time the writer thread used (encoding, compression, writing)
 
 
 def _check_metadata(metadata: Mapping[str, str], what: str) -> dict[str, str]:
@@ -172,12 +173,25 @@ class Recorder:
         self._topic_counts: Counter[str] = Counter()
         self._first_t: int | None = None
         self._last_t: int | None = None
+        self._writer_cpu_final: float | None = None  # set by the writer thread as it ends
 
         self._thread = threading.Thread(target=self._run, name=f"recorder:{self.path.name}", daemon=True)
         self._release_switch_interval = hold_switch_interval(SWITCH_INTERVAL_S)  # released in close
         self._thread.start()
 
     # ----------------------------------------------------------------- caller side
+
+    @property
+    def writer_cpu_s(self) -> float:
+        """CPU seconds the writer thread has used so far (encoding, compression, writing): over a
+        span of wall time, the share of a core recording takes, and so how much more it could take."""
+        final = self._writer_cpu_final
+        if final is not None:
+            return final
+        try:
+            return time.clock_gettime(time.pthread_getcpuclockid(self._thread.ident))  # type: ignore[arg-type]
+        except (OSError, TypeError, AttributeError):  # not started, just ended, or no per-thread clocks here
+            return self._writer_cpu_final or 0.0
 
     @property
     def pending(self) -> int:
@@ -246,6 +260,7 @@ class Recorder:
             first_log_time_ns=self._first_t,
             last_log_time_ns=self._last_t,
             first_invalid=self._first_invalid,
+            writer_cpu_s=self.writer_cpu_s,
         )
         return self._summary
 
@@ -275,6 +290,12 @@ class Recorder:
     # ----------------------------------------------------------------- writer thread
 
     def _run(self) -> None:
+        try:
+            self._write_until_stopped()
+        finally:
+            self._writer_cpu_final = time.thread_time()
+
+    def _write_until_stopped(self) -> None:
         try:
             self._writer.start(profile=PROFILE, library=f"democollect {__version__}; {LIBRARY_IDENTIFIER}")
             self._writer.add_metadata(EPISODE_METADATA, self._start_metadata)

@@ -32,5 +32,7 @@ class SceneBudget:
 
 V1_BUDGET = SceneBudget(V1_MAX_FRAGMENTS * MAX_FRAGMENT_PAYLOAD - V1_FIXED_BYTES)
 # The text protocol (text_codec.py): an object line of 13 numbers of up to 6 significant digits
-# and their separators is about 100 bytes; a `_newItem` line about 45 besides the key.
+# and their separators is about 100 bytes besides the key until one is measured (the station's
+# link then prices a line at the longest the packer made in its last message: still objects'
+# lines of zeros are shorter, moving blocks' average about 120 and reach 135); a `_newItem` line 45.
 OPENVR_BUDGET = SceneBudget(65_507 - 300, record_bytes=100, create_bytes=45, delete_bytes=13)

@@ -51,6 +51,10 @@ class ScenePacker:
         self._line_bytes = 0.0  # bytes an object took in the last message (an estimate of the next)
         self._creates: dict[str, tuple[ObjectDescriptor, str]] = {}
         self.split_messages = 0  # messages that left something out
+        # the most bytes an object line took besides its key (newline included), in the last message
+        # that formatted lines: what the scene sync should price a line at, so that what it chooses
+        # fits without a split (None: none measured yet)
+        self.line_bytes_besides_key: int | None = None
 
     def pack(self, index: int, m: StationUpdate, rows: np.ndarray) -> Packed:
         """The datagram of message `index` for update `m`, whose wire rows (hand first) are `rows`."""
@@ -59,15 +63,22 @@ class ScenePacker:
         head = str(int(index))
         hand = hand_line(rows[0], m.gripper_width)
         creates = {c.key: c for c in m.creates if key_ok(c.key)}
-        objects = [(i, o.key) for i, o in enumerate(m.objects, 1) if key_ok(o.key)]
+        all_keys = getattr(m.objects, "keys", None)  # an ObjectRows: the keys without an object each
+        if all_keys is None:
+            all_keys = [o.key for o in m.objects]
+        objects = [(i, k) for i, k in enumerate(all_keys, 1) if key_ok(k)]
         keys = [k for _, k in objects]
         obj_rows = rows[[i for i, _ in objects]] if objects else np.zeros((0, 13))
         deletes = [f"_deleteItem\t{k}" for k in m.deletes if key_ok(k)]
         line = object_line_maker(keys, obj_rows)
+        lines: list[str] = []
 
-        # Try the whole update unless the last lines say it cannot fit (formatting costs).
-        if len(keys) * self._line_bytes <= self.budget:
+        # Try the whole update unless the last lines say it is far from fitting (formatting costs; the
+        # scene sync already chose about what fits, so the lines made here are the ones a split sends).
+        if len(keys) * self._line_bytes <= 2 * self.budget:
             lines = [line(j) for j in range(len(keys))]
+            if lines:  # the part besides the key is ASCII: characters are bytes
+                self.line_bytes_besides_key = max(map(len, lines)) - min(map(len, keys)) + 1
             made = [self._create_line(creates[k]) for k in keys if k in creates]
             whole = "\n".join([head, *deletes, *made, *lines, hand]).encode("utf-8")
             if lines:
@@ -87,7 +98,7 @@ class ScenePacker:
                 left -= size
         chosen_creates, chosen = [], []
         for j in self._rank(keys, obj_rows, rows[0]):
-            text = line(j)
+            text = lines[j] if lines else line(j)  # formatted above, when the whole update was tried
             c = creates.get(keys[j])
             create = self._create_line(c) if c is not None else None
             size = len(text.encode()) + 1 + (len(create.encode()) + 1 if create else 0)
