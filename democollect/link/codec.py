@@ -42,7 +42,7 @@ from democollect.link.messages import (
     ObjectDescriptor,
     StationUpdate,
 )
-from democollect.link.object_rows import ObjectRows, rows_of
+from democollect.link.object_rows import ObjectRows, keys_of, rows_of
 
 MAGIC = b"DC"
 VERSION = 1
@@ -390,7 +390,7 @@ def encode_station_update(m: StationUpdate) -> bytes:
     except struct.error as err:
         raise ValueError(f"StationUpdate field out of range: {err}") from None
     _put_text(out, g.text)
-    _put_keys(out, objects.keys if isinstance(objects, ObjectRows) else [o.key for o in objects], "object updates")
+    _put_keys(out, keys_of(objects), "object updates")
     if n:
         out += rows[1:].astype("<f4").tobytes()
     _put_count(out, len(m.creates), "creates")

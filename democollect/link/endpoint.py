@@ -29,6 +29,7 @@ from democollect.link.fragments import MAX_FRAGMENT_PAYLOAD
 from democollect.link.messages import BlockReason, GoalFeedback, GoalStatus, HeadsetFrame, LinkDrops, StationUpdate
 from democollect.link.pairing import Pairing
 from democollect.link.receiver import Receiver
+from democollect.link.scene_budget import V1_BUDGET, SceneBudget
 from democollect.link.stats import LinkStats
 
 STATION_PORT = 8001
@@ -224,6 +225,12 @@ class StationEndpoint(LinkEndpoint[HeadsetFrame, StationUpdate]):
     def last_goal_time(self) -> float | None:
         """`clock()` time the latest valid HeadsetFrame arrived (what the deadman watches)."""
         return self.stats.last_receive_time
+
+    @property
+    def update_budget(self) -> SceneBudget:
+        """What the objects of one update may take in v1, before any bandwidth cap
+        (StationLink.scene_budget adds that): its fragments, at its fixed record sizes."""
+        return V1_BUDGET
 
     def send(self, msg: StationUpdate) -> int:
         """As `LinkEndpoint.send`, with the drop counters (`msg.drops`) filled in from this endpoint's stats."""

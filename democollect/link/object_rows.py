@@ -18,7 +18,7 @@ from democollect.geometry import Pose
 from democollect.keyed_rows import ROW_FLOATS, KeyedRows
 from democollect.link.messages import ObjectUpdate
 
-__all__ = ["ROW_FLOATS", "ObjectRows", "rows_of"]
+__all__ = ["ROW_FLOATS", "ObjectRows", "keys_of", "rows_of"]
 
 
 class ObjectRows(KeyedRows[ObjectUpdate]):
@@ -35,6 +35,13 @@ class ObjectRows(KeyedRows[ObjectUpdate]):
         if isinstance(other, list):
             return list(self) == other
         return NotImplemented
+
+
+def keys_of(objects: Sequence[ObjectUpdate]) -> list[str]:
+    """The keys of any sequence of object updates (ObjectRows: its list, no object made each)."""
+    if isinstance(objects, ObjectRows):
+        return objects.keys
+    return [o.key for o in objects]
 
 
 def rows_of(objects: Sequence[ObjectUpdate]) -> np.ndarray:

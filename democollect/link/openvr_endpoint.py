@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -25,6 +25,7 @@ from democollect.link.codec import CodecError
 from democollect.link.datagrams import Address, DatagramWire, OnWire, UdpWire
 from democollect.link.endpoint import new_session_id
 from democollect.link.messages import HeadsetFrame, StationUpdate
+from democollect.link.scene_budget import OPENVR_BUDGET, SceneBudget
 from democollect.link.scene_packer import ScenePacker
 from democollect.link.stats import LinkStats
 from democollect.link.text_codec import (
@@ -155,6 +156,14 @@ class OpenVRStationEndpoint(_TextEndpoint):
     def peer_session(self) -> int | None:
         """The made-up session of the current headset address (None before one is heard)."""
         return self._session or None
+
+    @property
+    def update_budget(self) -> SceneBudget:
+        """What the objects of one update may take, before any bandwidth cap (StationLink.scene_budget
+        adds that): the app's one datagram, an object line priced at the longest the packer made
+        last time once it made one (the numbers vary in length)."""
+        measured = self.packer.line_bytes_besides_key
+        return OPENVR_BUDGET if measured is None else replace(OPENVR_BUDGET, record_bytes=measured)
 
     def poll(self, max_datagrams: int = 10000) -> list[HeadsetFrame]:
         """The frames of every pending datagram, oldest first; bad ones counted, never raised."""

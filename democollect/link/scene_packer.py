@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from democollect.link.messages import ObjectCreate, ObjectDescriptor, StationUpdate
+from democollect.link.object_rows import keys_of
 from democollect.link.text_codec import MAX_DATAGRAM, create_line, hand_line, key_ok, object_line_maker
 
 NEAR_HAND_M = 0.3  # an object this close to the hand is updated first
@@ -63,10 +64,7 @@ class ScenePacker:
         head = str(int(index))
         hand = hand_line(rows[0], m.gripper_width)
         creates = {c.key: c for c in m.creates if key_ok(c.key)}
-        all_keys = getattr(m.objects, "keys", None)  # an ObjectRows: the keys without an object each
-        if all_keys is None:
-            all_keys = [o.key for o in m.objects]
-        objects = [(i, k) for i, k in enumerate(all_keys, 1) if key_ok(k)]
+        objects = [(i, k) for i, k in enumerate(keys_of(m.objects), 1) if key_ok(k)]
         keys = [k for _, k in objects]
         obj_rows = rows[[i for i, _ in objects]] if objects else np.zeros((0, 13))
         deletes = [f"_deleteItem\t{k}" for k in m.deletes if key_ok(k)]
@@ -78,7 +76,7 @@ class ScenePacker:
         if len(keys) * self._line_bytes <= 2 * self.budget:
             lines = [line(j) for j in range(len(keys))]
             if lines:  # the part besides the key is ASCII: characters are bytes
-                self.line_bytes_besides_key = max(map(len, lines)) - min(map(len, keys)) + 1
+                self.line_bytes_besides_key = max(len(t) - len(k) for t, k in zip(lines, keys)) + 1
             made = [self._create_line(creates[k]) for k in keys if k in creates]
             whole = "\n".join([head, *deletes, *made, *lines, hand]).encode("utf-8")
             if lines:

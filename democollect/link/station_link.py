@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import time
 from collections import deque
-from dataclasses import replace
 from collections.abc import Callable
 from typing import Any
 
@@ -236,10 +235,10 @@ class StationLink(OnWire):
     def scene_budget(self) -> SceneBudget:
         """The object budget of the next update: the protocol's message, less under the bandwidth cap."""
         openvr = self.protocol == "openvr"
-        budget = OPENVR_BUDGET if openvr else V1_BUDGET
-        measured = getattr(getattr(self._active, "packer", None), "line_bytes_besides_key", None)
-        if openvr and measured:  # a line as long as the packer's longest last time (numbers vary in length)
-            budget = replace(budget, record_bytes=measured)
+        if self._active is not None:
+            budget = self._active.update_budget
+        else:
+            budget = OPENVR_BUDGET if openvr else V1_BUDGET
         if self.cap is None:
             return budget
         tokens = self.cap.available()

@@ -37,7 +37,7 @@ from democollect.geometry import Pose
 from democollect.link.codec import CodecError, from_wire_frame, normalise_quaternions, rows_to_poses, to_wire_frame
 from democollect.link.key_blocks import KeyBlockCache
 from democollect.link.messages import ObjectCreate, ObjectDescriptor, StationUpdate
-from democollect.link.object_rows import ObjectRows, rows_of
+from democollect.link.object_rows import ObjectRows, keys_of, rows_of
 
 MAX_DATAGRAM = 65507  # the largest UDP payload over IPv4: the app receives one datagram per message
 DEFAULT_ORIGIN = (0.6, 0.0, 0.0)  # world position of the app's Unity origin on the reference rig
@@ -106,8 +106,8 @@ def encode_station_update_text(m: StationUpdate, index: int,
     lines = [str(int(index))]
     lines += [f"_deleteItem\t{k}" for k in m.deletes if key_ok(k)]
     lines += [create_line(c) for c in m.creates if key_ok(c.key)]
-    sent = [i for i, o in enumerate(m.objects) if key_ok(o.key)]
-    keys = m.objects.keys if isinstance(m.objects, ObjectRows) else [o.key for o in m.objects]
+    keys = keys_of(m.objects)
+    sent = [i for i, k in enumerate(keys) if key_ok(k)]
     lines += object_lines(keys, rows[1:], sent)
     lines.append(hand_line(rows[0], m.gripper_width))
     return "\n".join(lines).encode("utf-8")
