@@ -52,9 +52,9 @@ class ScenePacker:
         self._line_bytes = 0.0  # bytes an object took in the last message (an estimate of the next)
         self._creates: dict[str, tuple[ObjectDescriptor, str]] = {}
         self.split_messages = 0  # messages that left something out
-        # the most bytes an object line took besides its key (newline included), in the last message
-        # that formatted lines: what the scene sync should price a line at, so that what it chooses
-        # fits without a split (None: none measured yet)
+        # at least the most bytes an object line took besides its key (newline included), in the last
+        # message that formatted lines: what the scene sync should price a line at, so that what it
+        # chooses fits without a split (None: none measured yet)
         self.line_bytes_besides_key: int | None = None
 
     def pack(self, index: int, m: StationUpdate, rows: np.ndarray) -> Packed:
@@ -76,7 +76,8 @@ class ScenePacker:
         if len(keys) * self._line_bytes <= 2 * self.budget:
             lines = [line(j) for j in range(len(keys))]
             if lines:  # the part besides the key is ASCII: characters are bytes
-                self.line_bytes_besides_key = max(len(t) - len(k) for t, k in zip(lines, keys)) + 1
+                # longest line less shortest key: a bound, a byte or two over a line's own (keys vary)
+                self.line_bytes_besides_key = max(map(len, lines)) - min(map(len, keys)) + 1
             made = [self._create_line(creates[k]) for k in keys if k in creates]
             whole = "\n".join([head, *deletes, *made, *lines, hand]).encode("utf-8")
             if lines:
